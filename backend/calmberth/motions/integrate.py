@@ -28,6 +28,7 @@ from collections.abc import Callable
 from dataclasses import dataclass
 
 import numpy as np
+from threadpoolctl import threadpool_limits
 
 
 @dataclass(frozen=True)
@@ -117,9 +118,19 @@ def integrate(
     # to match, as a (6, n_lag * 6) matrix.
     k_rev = np.ascontiguousarray(kw[::-1].transpose(1, 0, 2).reshape(6, n_lag * 6))
     buf = np.zeros((2 * n_lag, 6, n_cases))
-    pos = n_lag - 1
     bv, c = system.damping, system.stiffness
+    # One BLAS thread: the products here are small (6 x 6 n_lag by 6 n_lag x n_cases), where a
+    # second thread gains little on an idle machine and loses up to 10x when the other core is
+    # busy (two jobs, a worker beside the web server); parallelism is across jobs instead
+    # (benchmarks/results/simulation.json).
+    with threadpool_limits(limits=1, user_api="blas"):
+        return _run(n_steps, dt, x, v, minv, k_rev, buf, n_lag, bv, c, external, nonlinear, record_every, progress)
 
+
+def _run(n_steps, dt, x, v, minv, k_rev, buf, n_lag, bv, c, external, nonlinear, record_every, progress) -> Record:
+    """The time loop of :func:`integrate`."""
+    n_cases = x.shape[0]
+    pos = n_lag - 1
     n_out = n_steps // record_every + 1
     out_x = np.empty((n_cases, n_out, 6))
     out_v = np.empty((n_cases, n_out, 6))
