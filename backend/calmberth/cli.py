@@ -120,7 +120,8 @@ def cmd_simulate(args: argparse.Namespace) -> int:
         print(f"error: {e.field}: {e.message}", file=sys.stderr)
         return 2
     for name, v, lo, hi in (("--height-m", args.height_m, 0.0, 10.0), ("--period-s", args.period_s, 1.0, 30.0),
-                            ("--angle-deg", args.angle_deg, 0.0, 90.0), ("--duration-s", args.duration_s, 10.0, 36000.0)):
+                            ("--angle-deg", args.angle_deg, 0.0, 90.0), ("--duration-s", args.duration_s, 10.0, 36000.0),
+                            ("--records", args.records, 0.0, 64.0)):
         if not (lo < v <= hi) if name != "--angle-deg" else not (lo <= v <= hi):
             print(f"error: {name}: {v:g} outside {lo:g}-{hi:g}", file=sys.stderr)
             return 2
@@ -129,16 +130,23 @@ def cmd_simulate(args: argparse.Namespace) -> int:
     settings = SimulationSettings(duration_s=args.duration_s, seed=args.seed, mesh=args.mesh, dt_s=args.dt_s)
     try:
         model = build_moored_ship(case.ship, settings=settings)
-        res, t = simulate_cases(model, [(args.height_m, args.period_s, args.angle_deg)])
+        seeds = [args.seed + r for r in range(args.records)]
+        res, t = simulate_cases(model, [(args.height_m, args.period_s, args.angle_deg)] * len(seeds), seeds=seeds)
     except (ValueError, FloatingPointError) as e:
         return _solver_error(e)
-    stats = statistics_dict(res.statistics(), 0)
+    st = res.statistics()
+    per_record = [statistics_dict(st, r) for r in range(len(seeds))]
+    # One record: the note's statistics of that record; several: their mean (as a table takes it).
+    stats = {k: sum(p[k] for p in per_record) / len(per_record) for k in per_record[0]}
     out = {
         "ship_type": case.case_type, "size": case.size, "height_m": args.height_m, "period_s": args.period_s,
-        "angle_deg": args.angle_deg, "duration_s": args.duration_s, "seed": args.seed, "statistics": stats,
+        "angle_deg": args.angle_deg, "duration_s": args.duration_s, "seed": args.seed, "records": len(seeds),
+        "statistics": stats,
         "model": {k: model.info[k] for k in ("reflection_coefficient", "wall_distance_m", "water_depth_m",
                                              "mesh_panels", "capytaine_version", "roll_dry_radius_of_gyration_m")},
     }
+    if len(seeds) > 1:
+        out["per_record"] = [{"seed": sd, "statistics": p} for sd, p in zip(seeds, per_record)]
     if args.series:
         from calmberth.simulation import record_dataset
 
@@ -177,7 +185,8 @@ def _computed_table(args: argparse.Namespace, angles: tuple[float, ...] | None):
     grid = tn779_grid(case.ship.size_class.value)
     if angles is not None:
         grid = WaveGrid(heights_m=grid.heights_m, periods_s=grid.periods_s, angles_deg=angles)
-    solver = SolverSettings(duration_s=args.duration_s, seed=args.seed, mesh=args.mesh)
+    solver = SolverSettings(duration_s=args.duration_s, seed=args.seed, mesh=args.mesh,
+                            n_records=args.records)
     req = catalogue_request(args.type, args.size, criteria_key=args.criteria, grid=grid, solver=solver)
     path = _table_cache_dir() / f"{req.content_hash()}.json"
     if path.exists():
@@ -262,10 +271,12 @@ def cmd_validate(args: argparse.Namespace) -> int:
     from calmberth.validation import SUBSET, all_cases, run_validation, write_report
 
     cases = all_cases() if args.cases == "all" else list(SUBSET)
-    solver = SolverSettings(duration_s=args.duration_s, seed=args.seed, mesh=args.mesh)
+    solver = SolverSettings(duration_s=args.duration_s, seed=args.seed, mesh=args.mesh,
+                            n_records=args.records)
     out = Path(args.out)
     report = run_validation(cases, solver, log=lambda m: print(m, file=sys.stderr, flush=True),
-                            cache_dir=_table_cache_dir(), after_case=lambda r: write_report(r, out))
+                            cache_dir=_table_cache_dir(), after_case=lambda r: write_report(r, out),
+                            processes=max(1, args.processes))
     write_report(report, out)
     print(json.dumps({k: report[k] for k in ("n_cases", "n_cells", "within_0_05_m", "within_0_10_m",
                                               "mean_difference_m", "trends")}, indent=1))
@@ -328,7 +339,9 @@ def build_parser() -> argparse.ArgumentParser:
     m.add_argument("--period-s", type=float, required=True, help="significant period T1/3 [s]")
     m.add_argument("--angle-deg", type=float, required=True, help="angle between waves and ship axis [deg]")
     m.add_argument("--duration-s", type=float, default=1800.0, help="record length after the ramp [s]")
-    m.add_argument("--seed", type=int, default=1994, help="random wave phases")
+    m.add_argument("--seed", type=int, default=1994, help="random wave phases (of the first record)")
+    m.add_argument("--records", type=int, default=1, metavar="N",
+                   help="independent records (seeds SEED, SEED+1, ...); the statistics are their mean")
     m.add_argument("--dt-s", type=float, default=0.2, help="time step [s]")
     m.add_argument("--mesh", choices=["coarse", "production"], default="production")
     m.add_argument("--series", metavar="FILE", help="write the time series (.nc NetCDF or .csv)")
@@ -337,7 +350,9 @@ def build_parser() -> argparse.ArgumentParser:
 
     def solver_args(q: argparse.ArgumentParser) -> None:
         q.add_argument("--duration-s", type=float, default=1800.0, help="record length after the ramp [s]")
-        q.add_argument("--seed", type=int, default=1994)
+        q.add_argument("--seed", type=int, default=1994, help="wave phases of the first record")
+        q.add_argument("--records", type=int, default=4, metavar="N",
+                       help="independent records (seeds SEED, SEED+1, ...) whose maxima are averaged")
         q.add_argument("--mesh", choices=["coarse", "production"], default="production")
 
     def case_args(q: argparse.ArgumentParser) -> None:
@@ -361,6 +376,7 @@ def build_parser() -> argparse.ArgumentParser:
     va = sub.add_parser("validate", help="compute catalogue cases and write the agreement with TN-779")
     va.add_argument("--cases", choices=["all", "subset"], default="subset")
     va.add_argument("--out", default="docs/validation")
+    va.add_argument("--processes", type=int, default=1, help="compute tables in N worker processes (one per core)")
     solver_args(va)
     va.set_defaults(func=cmd_validate)
 

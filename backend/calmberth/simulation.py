@@ -53,6 +53,8 @@ G = 9.81
 RHO = 1025.0
 #: Mirror between the hydrodynamic frame (quay at +y) and the mooring frame (quay at -y).
 MIRROR = np.array([1.0, -1.0, 1.0, -1.0, 1.0, -1.0])
+#: Most cases in one vectorised run of a sweep (memory: about 1.4 MB per case for a 1,920 s record).
+MAX_BATCH = 480
 
 
 @dataclass(frozen=True)
@@ -156,13 +158,15 @@ class MooredShip:
         return xs, ds
 
     def wave_forces(self, height_m: float, period_s: float, angle_deg: float, time_s: np.ndarray,
-                    spreading_s_max: float | None = None) -> tuple[np.ndarray, np.ndarray]:
-        """First-order and slow-drift force records (n_t, 6) for one sea state [N, N m]."""
+                    spreading_s_max: float | None = None, seed: int | None = None) -> tuple[np.ndarray, np.ndarray]:
+        """First-order and slow-drift force records (n_t, 6) for one sea state [N, N m].
+
+        seed: random phases (default: the settings' seed)."""
         from calmberth.waves import first_order_force, slow_drift_newman, synthesise_components
 
         s = self.settings
         comp = synthesise_components(
-            height_m, period_s, seed=s.seed, n_components=s.n_components,
+            height_m, period_s, seed=s.seed if seed is None else int(seed), n_components=s.n_components,
             direction_rad=math.radians(angle_deg), s_max=spreading_s_max,
             water_depth_m=self.ship.water_depth_m, f_max_hz=float(self.omega_rad_s[-1]) / (2 * math.pi),
         )
@@ -420,22 +424,27 @@ def simulate_cases(
     cases: list[tuple[float, float, float]],
     progress: Callable[[int, int], None] | None = None,
     spreading_s_max: float | None = None,
+    seeds: list[int] | None = None,
 ) -> tuple[SimulationResult, np.ndarray]:
     """Simulate (height_m, period_s, angle_deg) cases together; returns the result and time [s].
 
-    Records of one (period, angle) are synthesised once at unit height and scaled: the phases
-    are shared by all heights (first order ~ H, slow drift ~ H^2).
+    Records of one (period, angle, seed) are synthesised once at unit height and scaled: the
+    phases are shared by all heights (first order ~ H, slow drift ~ H^2).  seeds: one per case
+    (default: the settings' seed for all).
     """
+    if seeds is not None and len(seeds) != len(cases):
+        raise ValueError(f"seeds: {len(seeds)} given for {len(cases)} cases")
     s = model.settings
     n_steps = int(round((s.ramp_s + s.duration_s) / s.dt_s))
     t = np.arange(n_steps + 1) * s.dt_s
     r = ramp(t, s.ramp_s)[:, None]
-    unit: dict[tuple[float, float], tuple[np.ndarray, np.ndarray]] = {}
+    unit: dict[tuple[float, float, int], tuple[np.ndarray, np.ndarray]] = {}
     forces = np.empty((len(cases), n_steps + 1, 6))
     for c, (h, per, ang) in enumerate(cases):
-        key = (per, ang)
+        seed = s.seed if seeds is None else int(seeds[c])
+        key = (per, ang, seed)
         if key not in unit:
-            unit[key] = model.wave_forces(1.0, per, ang, t, spreading_s_max)
+            unit[key] = model.wave_forces(1.0, per, ang, t, spreading_s_max, seed=seed)
         f1, f2 = unit[key]
         forces[c] = r * (h * f1 + h * h * f2)
     return model.simulate(forces, progress=progress), t
@@ -449,12 +458,16 @@ def statistics_dict(stats: dict[str, np.ndarray], k: int) -> dict[str, float]:
 
 
 # ---- sweeps into tables -----------------------------------------------------------------------
-def run_sweep(request, progress=None, cancelled=None):
-    """Compute a :class:`~calmberth.allowable.table.ComputedTable` for a TableRequest."""
-    from calmberth.allowable.sweep import Cancelled
-    from calmberth.allowable.table import assemble
+def sweep_maxima(request, progress=None, cancelled=None) -> tuple[MooredShip, dict[str, np.ndarray], np.ndarray]:
+    """Every record's TN-779 statistics over a TableRequest's grid.
 
-    t_start = time.perf_counter()
+    Returns the model, per component an array (n_records, n_angle, n_period, n_height) of record
+    maxima [m or deg] (``fender_deflection`` included) and the largest line tension of each
+    record, same shape [N].  Record r uses the wave seed ``seed + r`` for every height, period
+    and angle.
+    """
+    from calmberth.allowable.sweep import Cancelled
+
     sv = request.solver
     # The hydrodynamic database must hold every angle of the grid; the note's four angles are
     # the default (and the cached databases), other grids add theirs.
@@ -467,48 +480,86 @@ def run_sweep(request, progress=None, cancelled=None):
                               quay_reflection=request.quay_reflection, settings=settings)
     g = request.grid
     heights, periods, angles = np.array(g.heights_m), np.array(g.periods_s), np.array(g.angles_deg)
+    n_rec = sv.n_records
+    seeds = [sv.seed + r for r in range(n_rec)]
     total = g.n_cases
-    done = 0
     names = list(COMPONENTS) + ["fender_deflection"]
-    maxima = {c: np.zeros((angles.size, periods.size, heights.size)) for c in names}
-    tension = np.zeros((angles.size, periods.size, heights.size))
+    per_record = {c: np.zeros((n_rec, angles.size, periods.size, heights.size)) for c in names}
+    tension = np.zeros((n_rec, angles.size, periods.size, heights.size))
+    # Every (record, angle, period, height) is one case of the vectorised time loop; batches of
+    # up to MAX_BATCH cases share one run (larger batches amortise the per-step Python work).
+    index = [(r, i, j, m) for r in range(n_rec) for i in range(angles.size) for j in range(periods.size)
+             for m in range(heights.size)]
+    n_all = len(index)
+    n_batches = -(-n_all // MAX_BATCH)
+    size = -(-n_all // n_batches)  # equal batches
+    done = 0
     if progress:
         progress(0, total)
-    # One vectorised run per angle: all periods x heights share the time loop.
-    for i, ang in enumerate(angles):
+    for start in range(0, n_all, size):
         if cancelled and cancelled():
             raise Cancelled("cancelled")
-        cases = [(h, p, ang) for p in periods for h in heights]
+        batch = index[start:start + size]
+        cases = [(float(heights[m]), float(periods[j]), float(angles[i])) for _, i, j, m in batch]
+        case_seeds = [seeds[r] for r, _, _, _ in batch]
 
-        def step_progress(n, n_total, base=done, n_here=len(cases)):
+        def step_progress(n, n_total, base=done, n_here=len(batch)):
+            # progress in grid cases: the share of all case-records done
             if progress:
-                progress(base + int(n_here * n / n_total * 0.999), total)
+                progress(int(total * (base + n_here * n / n_total * 0.999) / n_all), total)
             if cancelled and cancelled():
                 raise Cancelled("cancelled")
 
-        res, _ = simulate_cases(model, cases, progress=step_progress)
+        res, _ = simulate_cases(model, cases, progress=step_progress, seeds=case_seeds)
         st = res.statistics()
-        for k, (h, p, _) in enumerate(cases):
-            j, m = int(np.searchsorted(periods, p)), int(np.searchsorted(heights, h))
+        for k, (r, i, j, m) in enumerate(batch):
             for c in COMPONENTS:
                 key = f"{c}_{'deg' if c in ('roll', 'pitch', 'yaw') else 'm'}"
-                maxima[c][i, j, m] = st[key][k]
-            maxima["fender_deflection"][i, j, m] = st["fender_deflection_m"][k]
-            tension[i, j, m] = st["line_tension_n"][k]
-        done += len(cases)
+                per_record[c][r, i, j, m] = st[key][k]
+            per_record["fender_deflection"][r, i, j, m] = st["fender_deflection_m"][k]
+            tension[r, i, j, m] = st["line_tension_n"][k]
+        done += len(batch)
         if progress:
-            progress(done, total)
+            progress(int(total * done / n_all), total)
+    return model, per_record, tension
+
+
+def table_from_records(request, model: MooredShip, per_record: dict[str, np.ndarray], tension: np.ndarray,
+                       records: list[int] | None = None, compute_time_s: float | None = None):
+    """Assemble the table of ``request`` from the records' maxima (:func:`sweep_maxima`).
+
+    The table takes, cell by cell, the mean of the records' maxima -- the expected largest
+    excursion in a record of ``duration_s``; the single record's maximum scatters by 10-20 %
+    from seed to seed (docs/solver/motions.md, "Convergence").  records: which records to use
+    (default all).
+    """
+    from calmberth.allowable.table import assemble
+
+    sv, g = request.solver, request.grid
+    idx = list(range(sv.n_records)) if records is None else list(records)
+    sel = {c: v[idx] for c, v in per_record.items()}
+    n = len(idx)
+    maxima = {c: v.mean(axis=0) for c, v in sel.items()}
+    std_err = None if n < 2 else {c: v.std(axis=0, ddof=1) / math.sqrt(n) for c, v in sel.items()}
     provenance = {
         "solver_version": request.solver_version, "settings": request.solver.model_dump(),
-        "grid": request.grid.model_dump(), "compute_time_s": time.perf_counter() - t_start, **model.info,
+        "grid": request.grid.model_dump(), "compute_time_s": compute_time_s, **model.info,
     }
     return assemble(
-        maxima, heights_m=heights, periods_s=periods, angles_deg=angles, criteria=request.criteria,
-        fender_allowable_deflection_m=request.ship.fender.allowable_deflection_m,
+        maxima, heights_m=np.array(g.heights_m), periods_s=np.array(g.periods_s), angles_deg=np.array(g.angles_deg),
+        criteria=request.criteria, fender_allowable_deflection_m=request.ship.fender.allowable_deflection_m,
         standard_limit_m=request.ship.standard_limit_m, fit_form=request.solver.fit_form,
         request_hash=request.content_hash(), case_type=request.case_type, size=request.ship.size,
-        provenance=provenance, line_tension_max_n=tension,
+        provenance=provenance, line_tension_max_n=tension[idx].mean(axis=0), maxima_standard_error=std_err,
+        record_seeds=[sv.seed + r for r in idx],
     )
+
+
+def run_sweep(request, progress=None, cancelled=None):
+    """Compute a :class:`~calmberth.allowable.table.ComputedTable` for a TableRequest."""
+    t_start = time.perf_counter()
+    model, per_record, tension = sweep_maxima(request, progress=progress, cancelled=cancelled)
+    return table_from_records(request, model, per_record, tension, compute_time_s=time.perf_counter() - t_start)
 
 
 def record_dataset(res: SimulationResult, model: MooredShip, meta: dict[str, Any]):
@@ -524,5 +575,5 @@ def record_dataset(res: SimulationResult, model: MooredShip, meta: dict[str, Any
     return xr.Dataset(
         data, coords={"time": ("time", rec.time_s, {"units": "s"}), "case": np.arange(rec.displacement.shape[0])},
         attrs={"source": "CalmBerth moored-ship simulation", "ramp_s": res.ramp_s,
-               **{k: str(v) for k, v in meta.items() if k != "statistics"}},
+               **{k: str(v) for k, v in meta.items() if k not in ("statistics", "per_record")}},
     )

@@ -129,8 +129,12 @@ def run_validation(
     log: Callable[[str], None] = print,
     cache_dir: Path | None = None,
     after_case: Callable[[dict[str, Any]], None] | None = None,
+    processes: int = 1,
 ) -> dict[str, Any]:
     """Compute and compare every case; returns the whole report as a dict.
+
+    processes: compute the missing tables in that many worker processes first (one core each:
+    the solver's time loop is single-threaded), then compare them in order.
 
     cache_dir: computed tables are kept there by content hash and reused (an interrupted run
     resumes); after_case(report_so_far) is called after every case (to write partial results).
@@ -138,6 +142,11 @@ def run_validation(
     tables: dict[tuple[str, float], ComputedTable] = {}
     comparisons: list[dict[str, Any]] = []
     t_all = time.perf_counter()
+    cases = list(cases)
+    if processes > 1:
+        if cache_dir is None:
+            raise ValueError("processes > 1 needs a cache_dir (the processes hand their tables over through it)")
+        _compute_in_processes(cases, solver, cache_dir, processes, log)
     for t, s in cases:
         t0 = time.perf_counter()
         req = catalogue_request(t, s, solver=solver)
@@ -160,6 +169,41 @@ def run_validation(
         if after_case is not None:
             after_case(_summarise(tables, comparisons, solver, time.perf_counter() - t_all))
     return _summarise(tables, comparisons, solver, time.perf_counter() - t_all)
+
+
+def _table_path(case_type: str, size: float, solver: SolverSettings | None, cache_dir: Path) -> Path:
+    return cache_dir / f"{catalogue_request(case_type, size, solver=solver).content_hash()}.json"
+
+
+def _compute_to_cache(case_type: str, size: float, solver_json: str | None, cache_dir: str) -> tuple[str, float, float]:
+    """Worker process: compute one case's table into the cache (atomic write)."""
+    solver = None if solver_json is None else SolverSettings.model_validate_json(solver_json)
+    t0 = time.perf_counter()
+    path = _table_path(case_type, size, solver, Path(cache_dir))
+    if not path.exists():
+        tab = compute_table(catalogue_request(case_type, size, solver=solver))
+        tmp = path.with_suffix(f".{id(tab)}.tmp")
+        tmp.write_text(tab.model_dump_json(), encoding="utf-8")
+        tmp.replace(path)
+    return case_type, size, time.perf_counter() - t0
+
+
+def _compute_in_processes(cases: list[tuple[str, float]], solver: SolverSettings | None, cache_dir: Path,
+                          processes: int, log: Callable[[str], None]) -> None:
+    import multiprocessing
+    from concurrent.futures import ProcessPoolExecutor, as_completed
+
+    cache_dir.mkdir(parents=True, exist_ok=True)
+    todo = [(t, s) for t, s in cases if not _table_path(t, s, solver, cache_dir).exists()]
+    # the largest grids (very large ships: 8 heights) first, so that no worker idles at the end
+    todo.sort(key=lambda c: -catalogue_request(c[0], c[1]).grid.n_cases)
+    solver_json = None if solver is None else solver.model_dump_json()
+    # spawn: a clean interpreter per worker (no inherited threads or open database handles)
+    with ProcessPoolExecutor(max_workers=processes, mp_context=multiprocessing.get_context("spawn")) as pool:
+        futures = [pool.submit(_compute_to_cache, t, s, solver_json, str(cache_dir)) for t, s in todo]
+        for f in as_completed(futures):
+            t, s, dt = f.result()
+            log(f"{t} {s:g}: computed in {dt:.0f} s")
 
 
 def _summarise(tables: dict[tuple[str, float], ComputedTable], comparisons: list[dict[str, Any]],
@@ -211,11 +255,12 @@ def write_report(report: dict[str, Any], out_dir: Path) -> None:
         "the two uncomputed tanker cells left out.",
         "",
         f"Solver settings: duration {s['duration_s']:g} s after a {s['ramp_s']:g} s ramp, dt {s['dt_s']:g} s, "
-        f"seed {s['seed']}, {s['n_components']} wave components, {s['mesh']} mesh, {s['n_omega']} frequencies, "
+        f"maxima averaged over {s.get('n_records', 1)} record(s) (seeds {s['seed']}–{s['seed'] + s.get('n_records', 1) - 1}), "
+        f"{s['n_components']} wave components, {s['mesh']} mesh, {s['n_omega']} frequencies, "
         f"drift model `{s['drift_model']}`, fit `{s['fit_form']}`. Sum of compute times "
-        f"{sum(c['compute_time_s'] for c in report['cases']) / 60:.1f} min for {report['n_cases']} cases on this 2-core "
-        "machine (each case's time, hydrodynamic database included where it was computed, is listed below; the "
-        "machine was shared with other jobs during the run, so the times are upper bounds).",
+        f"{sum(c['compute_time_s'] or 0 for c in report['cases']) / 60:.1f} min for {report['n_cases']} cases on this "
+        "2-core machine (each case's time, hydrodynamic database included where the run computed it, is listed "
+        "below; with `--processes 2` two cases ran side by side, one per core, so a time is one process's).",
         "",
         "## Agreement",
         "",

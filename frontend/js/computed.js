@@ -14,7 +14,7 @@ import { h } from "./dom.js";
 /** The quick preview: a tiny grid, coarse mesh, short records (about a minute on a small machine). */
 export const QUICK = {
   grid: { heights_m: [0.1, 0.3, 0.5], periods_s: [6, 12], angles_deg: [30, 60] },
-  solver: { mesh: "coarse", duration_s: 120, ramp_s: 30, n_components: 64, memory_s: 30 },
+  solver: { mesh: "coarse", duration_s: 120, ramp_s: 30, n_components: 64, memory_s: 30, n_records: 1 },
 };
 
 const V = {
@@ -66,13 +66,14 @@ export function isQuick(tbl) {
   return s.mesh === "coarse" || (s.duration_s ?? 1800) < 600;
 }
 
-/** "3 heights × 2 periods × 2 angles · coarse mesh · 120 s records · criteria tanker_coastal" */
+/** "3 heights × 2 periods × 2 angles · coarse mesh · 120 s records · mean of 1 record(s) · criteria tanker_coastal" */
 export function describe(tbl) {
   const inp = tbl.inputs || {};
   const g = inp.grid || {}, s = inp.solver || {};
   const parts = [t("al.tbl_grid", { nh: (g.heights_m || []).length, np: (g.periods_s || tbl.periods_s).length, na: (g.angles_deg || tbl.angles_deg).length })];
   if (s.mesh) parts.push(t("al.tbl_mesh", { mesh: t(`al.mesh.${s.mesh}`) }));
   if (s.duration_s) parts.push(t("al.tbl_duration", { s: s.duration_s }));
+  if (s.n_records) parts.push(t("al.tbl_records", { n: s.n_records }));
   const ck = (tbl.provenance || {}).criteria_key || (inp.criteria || {}).key;
   if (ck) parts.push(t("al.tbl_criteria", { key: ck }));
   return parts.join(" · ");
@@ -234,7 +235,8 @@ function renderRegression(panel, d, id) {
     grid);
   for (const { k, c, fit, el } of cells) {
     cc.regressionChart(el, {
-      key: k, unit: c.unit, criterion: c.criterion, fit, maxima: c.maxima[i][j], heights: fit.heights_m || d.heights_m,
+      key: k, unit: c.unit, criterion: c.criterion, fit, maxima: c.maxima[i][j],
+      stderr: c.maxima_standard_error ? c.maxima_standard_error[i][j] : null, heights: fit.heights_m || d.heights_m,
       allowable: c.uncapped_m[i][j], beyond: c.beyond_fit[i][j], governs: k === gov,
     });
   }

@@ -34,7 +34,9 @@ export function predict(fit, h) {
 /**
  * One small regression chart: markers = simulated maxima, line = the fit, horizontal line = the
  * allowable motion, the resulting height marked (◆ at the crossing, dotted down to the axis).
- * c: {key, unit, criterion, fit, maxima, heights, allowable (uncapped height or null), beyond, governs}
+ * c: {key, unit, criterion, fit, maxima, stderr (standard error of each mean maximum, or null),
+ *     heights, allowable (uncapped height or null), beyond, governs}
+ * With several records the markers are the mean maxima and the bars ±1 standard error.
  */
 export function regressionChart(el, c) {
   const u = unitLabel(c.unit);
@@ -47,13 +49,15 @@ export function regressionChart(el, c) {
   const n = 60;
   const xs = [...Array(n + 1).keys()].map((k) => (xMax * k) / n);
   const ys = xs.map((x) => predict(c.fit, x));
-  const yTop = Math.max(...c.maxima, ...ys, c.criterion ?? 0) * 1.12 || 1;
+  const err = Array.isArray(c.stderr) ? c.stderr : null;
+  const yTop = Math.max(...c.maxima.map((m, k) => m + (err ? err[k] : 0)), ...ys, c.criterion ?? 0) * 1.12 || 1;
   const color = COMP_COLORS[c.key] || "#334155";
   const data = [
     { type: "scatter", mode: "lines", name: t("al.reg_fit"), x: xs, y: ys, line: { color, width: 2 },
       hovertemplate: `H1/3 %{x:.2f} m: %{y:.3f} ${u}<extra>${t("al.reg_fit")}</extra>` },
     { type: "scatter", mode: "markers", name: t("al.reg_sim"), x: c.heights, y: c.maxima,
       marker: { color: "#fff", size: 8, line: { color, width: 2 } },
+      ...(err ? { error_y: { type: "data", array: err, visible: true, color, thickness: 1.2, width: 3 } } : {}),
       hovertemplate: `H1/3 %{x:.2f} m: %{y:.3f} ${u}<extra>${t("al.reg_sim")}</extra>` },
   ];
   const shapes = [];

@@ -16,7 +16,8 @@ import pytest
 from calmberth.allowable.request import SolverSettings
 from calmberth.validation import SUBSET, run_validation, write_report
 
-FAST = SolverSettings(duration_s=240.0, ramp_s=60.0, mesh="coarse", n_components=100)
+# Two records per sea state: the averaging path at half the cost of the default four.
+FAST = SolverSettings(duration_s=240.0, ramp_s=60.0, mesh="coarse", n_components=100, n_records=2)
 
 
 @pytest.fixture(scope="module")
@@ -34,7 +35,8 @@ def _cli(env, *args):
 
 @pytest.mark.slow
 def test_table_and_allowable_cli(env):
-    args = ["general_cargo", "10000", "--mesh", "coarse", "--duration-s", "240", "--format", "json", "--quiet"]
+    args = ["general_cargo", "10000", "--mesh", "coarse", "--duration-s", "240", "--records", "1", "--format", "json",
+            "--quiet"]
     r = _cli(env, "table", *args)
     assert r.returncode == 0, r.stderr
     t = json.loads(r.stdout)
@@ -47,7 +49,7 @@ def test_table_and_allowable_cli(env):
     assert json.loads(r2.stdout)["request_hash"] == t["request_hash"]
 
     r = _cli(env, "allowable", "general_cargo", "10000", "--angle-deg", "60", "--mesh", "coarse",
-             "--duration-s", "240", "--format", "json", "--quiet")
+             "--duration-s", "240", "--records", "1", "--format", "json", "--quiet")
     assert r.returncode == 0, r.stderr
     a = json.loads(r.stdout)
     assert set(a["components"]) == {"surge", "sway", "heave", "roll", "pitch", "yaw", "fender_deflection"}
@@ -65,7 +67,9 @@ def test_cli_rejects_unknown_ship(env):
 @pytest.mark.slow
 def test_validation_subset(env, tmp_path, monkeypatch):
     monkeypatch.setenv("CALMBERTH_HYDRO_CACHE", env["CALMBERTH_HYDRO_CACHE"])
-    report = run_validation(SUBSET, FAST, log=lambda m: None)
+    # Two worker processes (the machine's two cores) hand their tables over through the cache.
+    report = run_validation(SUBSET, FAST, log=lambda m: None, cache_dir=tmp_path / "tables", processes=2)
+    assert len(list((tmp_path / "tables").glob("*.json"))) == len(SUBSET)
     assert report["n_cases"] == len(SUBSET)
     assert report["n_cells"] == 24 * len(SUBSET)
     assert 0.0 <= report["within_0_10_m"] <= 1.0

@@ -186,6 +186,7 @@ def test_custom_ship_inline_stored_and_user_criteria(api, expect_error):
     ({"grid": {"heights_m": [round(0.01 * i, 2) for i in range(1, 101)], "periods_s": list(range(4, 25)), "angles_deg": [15, 30, 45, 60]}}, "body.grid"),
     ({"solver": {"duration_s": 5}}, "body.solver.duration_s"),
     ({"solver": {"mesh": "fine"}}, "body.solver.mesh"),
+    ({"solver": {"n_records": 0}}, "body.solver.n_records"),
     ({"quay_reflection": 1.5}, "body.quay_reflection"),
     ({"water_depth_m": 2.0}, "body.water_depth_m"),
     ({"custom_ship_id": 1}, "body.custom_ship_id"),

@@ -192,6 +192,8 @@ def synthetic_table(server: str, db_url: str) -> str:
         criteria=req.criteria, fender_allowable_deflection_m=fender, standard_limit_m=req.ship.standard_limit_m,
         fit_form=req.solver.fit_form, request_hash=req.content_hash(), case_type=req.case_type, size=req.ship.size,
         provenance={"solver_version": req.solver_version, "compute": "tests/frontend synthetic maxima"},
+        maxima_standard_error={c: 0.04 * m for c, m in maxima.items()},
+        record_seeds=[req.solver.seed + r for r in range(req.solver.n_records)],
     )
     engine = make_engine(db_url)
     try:

@@ -25,7 +25,8 @@ NAMES_JA = {"surge": "サージ", "sway": "スウェイ", "heave": "ヒーブ", 
 PLOT_JS = """(sel) => {
   const gd = document.querySelector(sel);
   return {
-    data: gd.data.map((t) => ({ name: t.name, mode: t.mode, x: Array.from(t.x), y: Array.from(t.y) })),
+    data: gd.data.map((t) => ({ name: t.name, mode: t.mode, x: Array.from(t.x), y: Array.from(t.y),
+                                error: t.error_y && t.error_y.visible ? Array.from(t.error_y.array) : null })),
     shapes: (gd.layout.shapes || []).map((s) => ({ x0: s.x0, x1: s.x1, y0: s.y0, y1: s.y1, xref: s.xref || 'x' })),
     annotations: (gd.layout.annotations || []).map((a) => a.text),
     title: gd.layout.title.text,
@@ -126,6 +127,8 @@ def check_regressions(page, d: dict, i: int, j: int) -> None:  # noqa: ANN001
         markers = next(t for t in plot["data"] if t["mode"] == "markers" and len(t["x"]) == len(fit["heights_m"]))
         assert markers["x"] == pytest.approx(fit["heights_m"])
         assert markers["y"] == pytest.approx(c["maxima"][i][j])
+        # the mean over the records with ±1 standard error bars
+        assert markers["error"] == pytest.approx(c["maxima_standard_error"][i][j])
         line = next(t for t in plot["data"] if t["mode"] == "lines")
         assert line["x"][0] == 0
         for x, y in zip(line["x"][::10], line["y"][::10], strict=True):
@@ -216,7 +219,8 @@ def test_a_real_quick_computation(page, api, shot):  # noqa: ANN001
     job = resp.value.json()["job"]
     sent = resp.value.request.post_data_json
     assert sent["grid"] == {"heights_m": [0.1, 0.3, 0.5], "periods_s": [6, 12], "angles_deg": [30, 60]}
-    assert sent["solver"] == {"mesh": "coarse", "duration_s": 120, "ramp_s": 30, "n_components": 64, "memory_s": 30}
+    assert sent["solver"] == {"mesh": "coarse", "duration_s": 120, "ramp_s": 30, "n_components": 64, "memory_s": 30,
+                              "n_records": 1}
     page.wait_for_selector("#job-status [role=progressbar]")
     assert page.locator("#btn-compute").is_disabled()
     total = job["cases_total"]

@@ -54,6 +54,10 @@ class ComputedTable(BaseModel):
     governing_component: list[list[str | None]]
     table_m: list[list[float]]
     line_tension_max_n: list[list[list[float]]] | None = None
+    #: Standard error of each mean maximum over the records (None from one record) [m or deg].
+    maxima_standard_error: dict[str, list[list[list[float]]]] | None = None
+    #: Wave seeds of the records whose maxima were averaged (one record per seed).
+    record_seeds: list[int] | None = None
     provenance: dict[str, Any]
 
     def to_allowable_height_table(self, reference: str = "") -> AllowableHeightTable:
@@ -79,11 +83,15 @@ def assemble(
     size: float,
     provenance: dict[str, Any],
     line_tension_max_n: np.ndarray | None = None,
+    maxima_standard_error: dict[str, np.ndarray] | None = None,
+    record_seeds: list[int] | None = None,
 ) -> ComputedTable:
     """Fit, solve, govern, cap and round.
 
     maxima : per component an array (n_angle, n_period, n_height) of record maxima
-        [m or deg] -- the note's statistics (:mod:`calmberth.motions.statistics`)
+        [m or deg] -- the note's statistics (:mod:`calmberth.motions.statistics`), the mean
+        over the records where there are several
+    maxima_standard_error : the standard error of those means, same shapes [m or deg]
     """
     crit = {c: (getattr(criteria, f) if f else fender_allowable_deflection_m) for c, f in COMPONENTS.items()}
     na, npd = len(angles_deg), len(periods_s)
@@ -125,4 +133,7 @@ def assemble(
         fits=fits, components=comps, beyond_fit=beyond, governing_m=gov_m, governing_component=gov_c,
         table_m=table, provenance=provenance,
         line_tension_max_n=None if line_tension_max_n is None else np.asarray(line_tension_max_n, float).tolist(),
+        maxima_standard_error=None if maxima_standard_error is None else {
+            c: np.asarray(maxima_standard_error[c], float).tolist() for c in COMPONENTS},
+        record_seeds=None if record_seeds is None else [int(x) for x in record_seeds],
     )

@@ -109,7 +109,10 @@ class ComponentDetail(BaseModel):
     beyond_fit: list[list[bool]] = Field(description="True where the fit never reaches the criterion")
     fits: list[list[dict[str, Any]]] = Field(description="Regression per [angle][period]: form, coefficients, "
                                              "heights_m, maxima, residuals, r_squared")
-    maxima: list[list[list[float]]] = Field(description="Simulated maxima [angle][period][height] [m or deg]")
+    maxima: list[list[list[float]]] = Field(description="Simulated maxima [angle][period][height] [m or deg]: "
+                                            "the mean over the records")
+    maxima_standard_error: list[list[list[float]]] | None = Field(
+        default=None, description="Standard error of each mean maximum over the records (null: one record) [m or deg]")
 
 
 class TableDetailOut(BaseModel):
@@ -125,6 +128,7 @@ class TableDetailOut(BaseModel):
     governing_component: list[list[str | None]]
     table_m: list[list[float]] = Field(description="Capped and rounded (the published form) [m]")
     line_tension_max_n: list[list[list[float]]] | None = None
+    record_seeds: list[int] | None = Field(default=None, description="Wave seeds of the records averaged")
     provenance: dict[str, Any]
 
 

@@ -210,6 +210,7 @@ def get_detail(table_id: str, jobs: JobsDep) -> TableDetailOut:
         c: ComponentDetail(
             unit=UNITS.get(c, ""), criterion=d["criteria"].get(c), uncapped_m=d["components"][c],
             beyond_fit=d["beyond_fit"][c], fits=d["fits"][c], maxima=d["maxima"][c],
+            maxima_standard_error=(d.get("maxima_standard_error") or {}).get(c),
         )
         for c in d["components"]
     }
@@ -217,7 +218,8 @@ def get_detail(table_id: str, jobs: JobsDep) -> TableDetailOut:
         id=r.id, case_type=d.get("case_type"), size=d.get("size"), standard_limit_m=d["standard_limit_m"],
         heights_m=d["heights_m"], periods_s=d["periods_s"], angles_deg=d["angles_deg"], components=comps,
         governing_m=d["governing_m"], governing_component=d["governing_component"], table_m=d["table_m"],
-        line_tension_max_n=d.get("line_tension_max_n"), provenance=d.get("provenance", {}),
+        line_tension_max_n=d.get("line_tension_max_n"), record_seeds=d.get("record_seeds"),
+        provenance=d.get("provenance", {}),
     )
 
 

@@ -1,0 +1,45 @@
+"""`calmberth simulate` from the command line (coarse mesh, short records)."""
+
+import json
+import os
+import subprocess
+import sys
+
+import pytest
+
+
+@pytest.fixture(scope="module")
+def env(tmp_path_factory):
+    e = dict(os.environ)
+    e["CALMBERTH_HYDRO_CACHE"] = str(tmp_path_factory.mktemp("hydro"))
+    return e
+
+
+def _simulate(env, *extra):
+    args = ["general_cargo", "1000", "--height-m", "0.5", "--period-s", "10", "--angle-deg", "45", "--mesh", "coarse",
+            "--duration-s", "120", "--format", "json", *extra]
+    return subprocess.run([sys.executable, "-m", "calmberth.cli", "simulate", *args], capture_output=True, text=True,
+                          env=env, timeout=900)
+
+
+@pytest.mark.slow
+def test_simulate_prints_the_note_statistics_of_each_record_and_their_mean(env):
+    r = _simulate(env, "--records", "2", "--seed", "11")
+    assert r.returncode == 0, r.stderr
+    out = json.loads(r.stdout)
+    assert out["records"] == 2 and [p["seed"] for p in out["per_record"]] == [11, 12]
+    for key in ("surge_m", "sway_m", "roll_deg", "fender_deflection_m", "line_tension_tf"):
+        per = [p["statistics"][key] for p in out["per_record"]]
+        assert out["statistics"][key] == pytest.approx(sum(per) / 2)
+        assert per[0] >= 0
+    assert out["per_record"][0]["statistics"]["sway_m"] != out["per_record"][1]["statistics"]["sway_m"]
+    one = json.loads(_simulate(env, "--seed", "11").stdout)
+    assert one["records"] == 1 and "per_record" not in one
+    # Record 1 of the pair is the single record of seed 11 (vectorised run, same physics).
+    assert one["statistics"]["sway_m"] == pytest.approx(out["per_record"][0]["statistics"]["sway_m"], rel=1e-6)
+
+
+@pytest.mark.parametrize("extra,field", [(("--records", "0"), "--records"), (("--height-m", "-1"), "--height-m")])
+def test_simulate_rejects_bad_input_naming_the_option(env, extra, field):
+    r = _simulate(env, *extra)
+    assert r.returncode == 2 and field in r.stderr
