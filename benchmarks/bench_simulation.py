@@ -1,11 +1,12 @@
 """Solver benchmark: one 1-hour simulation, 144 simulations of one ship, one full table.
 
-    .venv/bin/python benchmarks/bench_simulation.py
+    .venv/bin/python benchmarks/bench_simulation.py   # on an otherwise idle machine
 
 General cargo 10,000 DWT at its TN-779 berth, production settings, hydrodynamics cached (the
 first run computes the database and reports its time separately).  Writes
 benchmarks/results/simulation.json.  Targets (issues 3 and 4): 144 simulations in about a
-minute; a full table with cached hydrodynamics in at most 60 s.
+minute; a full table with cached hydrodynamics in at most 60 s (the default table averages the
+maxima of several records, each one a sweep of its own: docs/solver/motions.md).
 """
 
 import json
@@ -14,7 +15,7 @@ import platform
 import time
 from pathlib import Path
 
-from calmberth.allowable.request import catalogue_request
+from calmberth.allowable.request import SolverSettings, catalogue_request
 from calmberth.allowable.sweep import compute_table
 from calmberth.catalogue import load_catalogue
 from calmberth.simulation import SimulationSettings, build_moored_ship, simulate_cases
@@ -41,10 +42,15 @@ simulate_cases(model30, cases)
 res["144_simulations_1800s_vectorised_s"] = time.perf_counter() - t
 
 t = time.perf_counter()
+tab = compute_table(catalogue_request("general_cargo", 10000, solver=SolverSettings(n_records=1)))
+res["full_table_one_record_s"] = time.perf_counter() - t
+
+t = time.perf_counter()
 tab = compute_table(catalogue_request("general_cargo", 10000))
 res["full_table_default_settings_s"] = time.perf_counter() - t
 res["full_table_cases"] = len(tab.heights_m) * len(tab.periods_s) * len(tab.angles_deg)
-res["note"] = ("Steps of 0.2 s; 1,800 s records after a 120 s ramp for the table; the time loop is Python "
+res["full_table_records"] = SolverSettings().n_records
+res["note"] = ("Steps of 0.2 s; 1,800 s records after a 120 s ramp for the table; one BLAS thread; the time loop is Python "
                "with numpy vectorised over the cases: per step the memory convolution (one matrix product over 301 "
                "lags) and 4 stages of line and fender forces dominate.")
 OUT.parent.mkdir(exist_ok=True)
