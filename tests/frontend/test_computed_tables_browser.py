@@ -127,8 +127,11 @@ def check_regressions(page, d: dict, i: int, j: int) -> None:  # noqa: ANN001
         markers = next(t for t in plot["data"] if t["mode"] == "markers" and len(t["x"]) == len(fit["heights_m"]))
         assert markers["x"] == pytest.approx(fit["heights_m"])
         assert markers["y"] == pytest.approx(c["maxima"][i][j])
-        # the mean over the records with ±1 standard error bars
-        assert markers["error"] == pytest.approx(c["maxima_standard_error"][i][j])
+        # the mean over the records with ±1 standard error bars (none from a single record)
+        if c["maxima_standard_error"] is None:
+            assert markers["error"] is None
+        else:
+            assert markers["error"] == pytest.approx(c["maxima_standard_error"][i][j])
         line = next(t for t in plot["data"] if t["mode"] == "lines")
         assert line["x"][0] == 0
         for x, y in zip(line["x"][::10], line["y"][::10], strict=True):
