@@ -28,6 +28,8 @@ def test_simulate_prints_the_note_statistics_of_each_record_and_their_mean(env):
     assert r.returncode == 0, r.stderr
     out = json.loads(r.stdout)
     assert out["records"] == 2 and [p["seed"] for p in out["per_record"]] == [11, 12]
+    panels = out["model"]["mesh_panels"]["quay_wall"]
+    assert panels["hull"] > 0 and panels["lid"] > 0  # the mirrored hull + lid of the image method
     for key in ("surge_m", "sway_m", "roll_deg", "fender_deflection_m", "line_tension_tf"):
         per = [p["statistics"][key] for p in out["per_record"]]
         assert out["statistics"][key] == pytest.approx(sum(per) / 2)

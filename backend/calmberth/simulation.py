@@ -255,6 +255,15 @@ def _resolution(mesh: str):
     raise ValueError(f"unknown mesh {mesh!r} (coarse or production)")
 
 
+def _panel_counts(attr: str | None) -> dict[str, dict[str, int]] | None:
+    """The database's panel counts attribute, "{'quay_wall': (hull, lid), ...}", as a mapping."""
+    import ast
+
+    if not attr:
+        return None
+    return {k: {"hull": int(v[0]), "lid": int(v[1])} for k, v in ast.literal_eval(attr).items()}
+
+
 def _shift_to(a: np.ndarray, zg: float) -> float:
     """Roll added mass about a point zg above the origin: A44 - 2 zg A24 + zg^2 A22."""
     return float(a[3, 3] - 2 * zg * a[1, 3] + zg * zg * a[1, 1])
@@ -403,7 +412,7 @@ def build_moored_ship(
     eq_residual = float(np.max(np.abs(residual(x_eq)) / k_diag))  # [m, rad] equivalent
     info = {
         "hydro_time_s": t_hydro, "hydro_cache_key": raw.attrs.get("cache_key"),
-        "capytaine_version": raw.attrs.get("capytaine_version"), "mesh_panels": raw.attrs.get("mesh_hull_panels"),
+        "capytaine_version": raw.attrs.get("capytaine_version"), "mesh_panels": _panel_counts(raw.attrs.get("mesh_hull_panels")),
         "reflection_coefficient": refl, "wall_distance_m": hs.wall_distance_m, "water_depth_m": hs.water_depth_m,
         "n_omega": int(omega.size), "omega_range_rad_s": [float(omega[0]), float(omega[-1])],
         "kernel": rep.as_dict(), "roll_inertia": roll_note,
