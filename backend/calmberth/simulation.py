@@ -84,6 +84,16 @@ class SimulationSettings:
     drift_method: str = "far_field_open"
 
 
+def settings_from_solver(solver: Any, **overrides: Any) -> SimulationSettings:
+    """The run settings of a request's :class:`~calmberth.allowable.request.SolverSettings`: every
+    field the two share by name (duration, ramp, step, seed, components, memory, mesh, frequencies,
+    drift model), then ``overrides``."""
+    from dataclasses import fields
+
+    shared = {f.name: getattr(solver, f.name) for f in fields(SimulationSettings) if f.name in type(solver).model_fields}
+    return SimulationSettings(**{**shared, **overrides})
+
+
 DRIFT_MODELS = ("open_water_superposition", "near_field_wall")
 
 
@@ -482,9 +492,7 @@ def sweep_maxima(request, progress=None, cancelled=None) -> tuple[MooredShip, di
     # the default (and the cached databases), other grids add theirs.
     default_angles = SimulationSettings().wave_angles_deg
     angles_db = tuple(sorted(set(default_angles) | {float(a) for a in request.grid.angles_deg}))
-    settings = SimulationSettings(duration_s=sv.duration_s, ramp_s=sv.ramp_s, dt_s=sv.dt_s, seed=sv.seed,
-                                  n_components=sv.n_components, memory_s=sv.memory_s, mesh=sv.mesh,
-                                  n_omega=sv.n_omega, drift_model=sv.drift_model, wave_angles_deg=angles_db)
+    settings = settings_from_solver(sv, wave_angles_deg=angles_db)
     model = build_moored_ship(request.ship, water_depth_m=request.water_depth_m,
                               quay_reflection=request.quay_reflection, settings=settings)
     g = request.grid

@@ -70,3 +70,15 @@ def test_table_is_the_mean_of_its_records():
     one = table_from_records(req, model, per, ten, records=[1])
     np.testing.assert_allclose(one.maxima["roll"], per["roll"][1])
     assert one.maxima_standard_error is None
+
+
+def test_a_request_s_solver_settings_reach_the_run():
+    from calmberth.simulation import SimulationSettings, settings_from_solver
+
+    sv = SolverSettings(duration_s=600, ramp_s=30, dt_s=0.1, seed=5, n_components=64, memory_s=30, mesh="coarse",
+                        n_omega=16, drift_model="near_field_wall", n_records=3)
+    run = settings_from_solver(sv, wave_angles_deg=(15.0, 60.0))
+    for name in ("duration_s", "ramp_s", "dt_s", "seed", "n_components", "memory_s", "mesh", "n_omega", "drift_model"):
+        assert getattr(run, name) == getattr(sv, name), name
+    assert run.wave_angles_deg == (15.0, 60.0)
+    assert run.drift_method == SimulationSettings().drift_method  # not a request setting
