@@ -177,8 +177,7 @@ def _table_cache_dir() -> Path:
 def _computed_table(args: argparse.Namespace, angles: tuple[float, ...] | None):
     """The computed table of a catalogue case, cached on disk by the request's content hash."""
     from calmberth.allowable.request import SolverSettings, WaveGrid, catalogue_request, tn779_grid
-    from calmberth.allowable.sweep import compute_table
-    from calmberth.allowable.table import ComputedTable
+    from calmberth.allowable.sweep import compute_table_cached
     from calmberth.catalogue import load_catalogue
 
     case = load_catalogue().case(args.type, args.size)
@@ -188,20 +187,16 @@ def _computed_table(args: argparse.Namespace, angles: tuple[float, ...] | None):
     solver = SolverSettings(duration_s=args.duration_s, seed=args.seed, mesh=args.mesh,
                             n_records=args.records)
     req = catalogue_request(args.type, args.size, criteria_key=args.criteria, grid=grid, solver=solver)
-    path = _table_cache_dir() / f"{req.content_hash()}.json"
-    if path.exists():
-        return ComputedTable.model_validate_json(path.read_text(encoding="utf-8"))
+    shown = [False]
 
     def progress(done: int, total: int) -> None:
         if not args.quiet:
+            shown[0] = True
             print(f"\r{done}/{total} cases", end="", file=sys.stderr, flush=True)
 
-    table = compute_table(req, progress=progress)
-    if not args.quiet:
+    table = compute_table_cached(req, _table_cache_dir(), progress=progress)
+    if shown[0]:
         print(file=sys.stderr)
-    tmp = path.with_suffix(".tmp")
-    tmp.write_text(table.model_dump_json(), encoding="utf-8")
-    tmp.replace(path)
     return table
 
 

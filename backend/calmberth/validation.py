@@ -20,7 +20,7 @@ from typing import Any
 import numpy as np
 
 from calmberth.allowable.request import SolverSettings, catalogue_request
-from calmberth.allowable.sweep import compute_table
+from calmberth.allowable.sweep import compute_table, compute_table_cached, table_cache_path
 from calmberth.allowable.table import ComputedTable
 from calmberth.catalogue import load_catalogue
 
@@ -150,14 +150,7 @@ def run_validation(
     for t, s in cases:
         t0 = time.perf_counter()
         req = catalogue_request(t, s, solver=solver)
-        path = cache_dir / f"{req.content_hash()}.json" if cache_dir else None
-        if path is not None and path.exists():
-            tab = ComputedTable.model_validate_json(path.read_text(encoding="utf-8"))
-        else:
-            tab = compute_table(req)
-            if path is not None:
-                path.parent.mkdir(parents=True, exist_ok=True)
-                path.write_text(tab.model_dump_json(), encoding="utf-8")
+        tab = compute_table(req) if cache_dir is None else compute_table_cached(req, cache_dir)
         tables[(t, float(s))] = tab
         comp = compare(tab, t, s)
         comp["trends"] = trends(tab)
@@ -171,20 +164,11 @@ def run_validation(
     return _summarise(tables, comparisons, solver, time.perf_counter() - t_all)
 
 
-def _table_path(case_type: str, size: float, solver: SolverSettings | None, cache_dir: Path) -> Path:
-    return cache_dir / f"{catalogue_request(case_type, size, solver=solver).content_hash()}.json"
-
-
 def _compute_to_cache(case_type: str, size: float, solver_json: str | None, cache_dir: str) -> tuple[str, float, float]:
-    """Worker process: compute one case's table into the cache (atomic write)."""
+    """Worker process: compute one case's table into the cache."""
     solver = None if solver_json is None else SolverSettings.model_validate_json(solver_json)
     t0 = time.perf_counter()
-    path = _table_path(case_type, size, solver, Path(cache_dir))
-    if not path.exists():
-        tab = compute_table(catalogue_request(case_type, size, solver=solver))
-        tmp = path.with_suffix(f".{id(tab)}.tmp")
-        tmp.write_text(tab.model_dump_json(), encoding="utf-8")
-        tmp.replace(path)
+    compute_table_cached(catalogue_request(case_type, size, solver=solver), Path(cache_dir))
     return case_type, size, time.perf_counter() - t0
 
 
@@ -194,7 +178,7 @@ def _compute_in_processes(cases: list[tuple[str, float]], solver: SolverSettings
     from concurrent.futures import ProcessPoolExecutor, as_completed
 
     cache_dir.mkdir(parents=True, exist_ok=True)
-    todo = [(t, s) for t, s in cases if not _table_path(t, s, solver, cache_dir).exists()]
+    todo = [(t, s) for t, s in cases if not table_cache_path(catalogue_request(t, s, solver=solver), cache_dir).exists()]
     # the largest grids (very large ships: 8 heights) first, so that no worker idles at the end
     todo.sort(key=lambda c: -catalogue_request(c[0], c[1]).grid.n_cases)
     solver_json = None if solver is None else solver.model_dump_json()

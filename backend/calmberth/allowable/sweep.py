@@ -11,6 +11,7 @@ Depends on: :mod:`calmberth.simulation` (the moored-ship model), :mod:`calmberth
 from __future__ import annotations
 
 from collections.abc import Callable
+from pathlib import Path
 
 from calmberth.allowable.request import TableRequest
 from calmberth.allowable.table import ComputedTable
@@ -36,3 +37,26 @@ def compute_table(
     from calmberth.simulation import run_sweep  # the solver; imported late (heavy imports)
 
     return run_sweep(request, progress=progress, cancelled=cancelled)
+
+
+def table_cache_path(request: TableRequest, cache_dir: Path) -> Path:
+    """Where :func:`compute_table_cached` keeps the table of ``request``."""
+    return Path(cache_dir) / f"{request.content_hash()}.json"
+
+
+def compute_table_cached(
+    request: TableRequest,
+    cache_dir: Path,
+    progress: Progress | None = None,
+) -> ComputedTable:
+    """The table of ``request`` from ``cache_dir/<content hash>.json``, computed and stored there
+    (atomically: concurrent processes never read half a file) when it is missing."""
+    path = table_cache_path(request, cache_dir)
+    if path.exists():
+        return ComputedTable.model_validate_json(path.read_text(encoding="utf-8"))
+    table = compute_table(request, progress=progress)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    tmp = path.with_suffix(f".{id(table)}.tmp")
+    tmp.write_text(table.model_dump_json(), encoding="utf-8")
+    tmp.replace(path)
+    return table

@@ -119,17 +119,6 @@ def integrate(
     k_rev = np.ascontiguousarray(kw[::-1].transpose(1, 0, 2).reshape(6, n_lag * 6))
     buf = np.zeros((2 * n_lag, 6, n_cases))
     bv, c = system.damping, system.stiffness
-    # One BLAS thread: the products here are small (6 x 6 n_lag by 6 n_lag x n_cases), where a
-    # second thread gains little on an idle machine and loses up to 10x when the other core is
-    # busy (two jobs, a worker beside the web server); parallelism is across jobs instead
-    # (benchmarks/results/simulation.json).
-    with threadpool_limits(limits=1, user_api="blas"):
-        return _run(n_steps, dt, x, v, minv, k_rev, buf, n_lag, bv, c, external, nonlinear, record_every, progress)
-
-
-def _run(n_steps, dt, x, v, minv, k_rev, buf, n_lag, bv, c, external, nonlinear, record_every, progress) -> Record:
-    """The time loop of :func:`integrate`."""
-    n_cases = x.shape[0]
     pos = n_lag - 1
     n_out = n_steps // record_every + 1
     out_x = np.empty((n_cases, n_out, 6))
@@ -151,29 +140,34 @@ def _run(n_steps, dt, x, v, minv, k_rev, buf, n_lag, bv, c, external, nonlinear,
     f_now = external(0)
     # The static offset of the nonlinear forces at x0 is part of the equilibrium: the
     # caller chooses x0 so that C x0 balances the mooring and fender forces (see motions.model).
-    for n in range(n_steps):
-        pos = pos + 1 if pos + 1 < 2 * n_lag else n_lag
-        buf[pos] = v.T
-        buf[pos - n_lag] = v.T
-        mu = memory()
-        dmu = mu - mu_prev
-        f_next = external(n + 1)
-        f_half = 0.5 * (f_now + f_next)
-        k1x, k1v = v, accel(x, v, f_now, mu)
-        k2x, k2v = v + 0.5 * dt * k1v, accel(x + 0.5 * dt * k1x, v + 0.5 * dt * k1v, f_half, mu + 0.5 * dmu)
-        k3x, k3v = v + 0.5 * dt * k2v, accel(x + 0.5 * dt * k2x, v + 0.5 * dt * k2v, f_half, mu + 0.5 * dmu)
-        k4x, k4v = v + dt * k3v, accel(x + dt * k3x, v + dt * k3v, f_next, mu + dmu)
-        x = x + dt / 6.0 * (k1x + 2 * k2x + 2 * k3x + k4x)
-        v = v + dt / 6.0 * (k1v + 2 * k2v + 2 * k3v + k4v)
-        if nonlinear is not None:
-            nonlinear(x, v, True)  # commit the hysteresis state at the accepted step
-        mu_prev, f_now = mu, f_next
-        if (n + 1) % record_every == 0:
-            out_x[:, (n + 1) // record_every] = x
-            out_v[:, (n + 1) // record_every] = v
-        if progress is not None and (n + 1) % every == 0:
-            progress(n + 1, n_steps)
-        if not np.all(np.isfinite(x)):
-            raise FloatingPointError(f"the integration diverged at t = {(n + 1) * dt:.1f} s (reduce the time step)")
+    # One BLAS thread: the products here are small (6 x 6 n_lag by 6 n_lag x n_cases), where a
+    # second thread gains little on an idle machine and loses up to 10x when the other core is
+    # busy (two jobs, a worker beside the web server); parallelism is across jobs instead
+    # (benchmarks/results/simulation.json).
+    with threadpool_limits(limits=1, user_api="blas"):
+        for n in range(n_steps):
+            pos = pos + 1 if pos + 1 < 2 * n_lag else n_lag
+            buf[pos] = v.T
+            buf[pos - n_lag] = v.T
+            mu = memory()
+            dmu = mu - mu_prev
+            f_next = external(n + 1)
+            f_half = 0.5 * (f_now + f_next)
+            k1x, k1v = v, accel(x, v, f_now, mu)
+            k2x, k2v = v + 0.5 * dt * k1v, accel(x + 0.5 * dt * k1x, v + 0.5 * dt * k1v, f_half, mu + 0.5 * dmu)
+            k3x, k3v = v + 0.5 * dt * k2v, accel(x + 0.5 * dt * k2x, v + 0.5 * dt * k2v, f_half, mu + 0.5 * dmu)
+            k4x, k4v = v + dt * k3v, accel(x + dt * k3x, v + dt * k3v, f_next, mu + dmu)
+            x = x + dt / 6.0 * (k1x + 2 * k2x + 2 * k3x + k4x)
+            v = v + dt / 6.0 * (k1v + 2 * k2v + 2 * k3v + k4v)
+            if nonlinear is not None:
+                nonlinear(x, v, True)  # commit the hysteresis state at the accepted step
+            mu_prev, f_now = mu, f_next
+            if (n + 1) % record_every == 0:
+                out_x[:, (n + 1) // record_every] = x
+                out_v[:, (n + 1) // record_every] = v
+            if progress is not None and (n + 1) % every == 0:
+                progress(n + 1, n_steps)
+            if not np.all(np.isfinite(x)):
+                raise FloatingPointError(f"the integration diverged at t = {(n + 1) * dt:.1f} s (reduce the time step)")
     t = np.arange(n_out) * dt * record_every
     return Record(time_s=t, displacement=out_x, velocity=out_v)
