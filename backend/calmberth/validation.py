@@ -28,6 +28,7 @@ from calmberth.allowable.sweep import SweepExecutor, compute_table, compute_tabl
 from calmberth.allowable.table import ComputedTable
 from calmberth.catalogue import load_catalogue
 from calmberth.hydrodynamics import cache as hydro_cache
+from calmberth.hydrodynamics.parallel import init_single_thread_worker
 
 #: A representative subset for CI: one case per ship type, small to large, both container criteria.
 SUBSET: tuple[tuple[str, float], ...] = (
@@ -198,8 +199,12 @@ def _compute_in_processes(cases: list[tuple[str, float]], solver: SolverSettings
     # the largest grids (very large ships: 8 heights) first, so that no worker idles at the end
     todo.sort(key=lambda c: -catalogue_request(c[0], c[1]).grid.n_cases)
     solver_json = None if solver is None else solver.model_dump_json()
-    # spawn: a clean interpreter per worker (no inherited threads or open database handles)
-    with ProcessPoolExecutor(max_workers=processes, mp_context=multiprocessing.get_context("spawn")) as pool:
+    # spawn: a clean interpreter per worker (no inherited threads or open database handles);
+    # one OpenMP/BLAS thread each: the workers are the parallelism, and two workers of two
+    # threads each on two cores spent ~70 s per case instead of ~45 s (libgomp spins when
+    # oversubscribed; benchmarks/results/catalogue_cold.json)
+    with ProcessPoolExecutor(max_workers=processes, mp_context=multiprocessing.get_context("spawn"),
+                             initializer=init_single_thread_worker) as pool:
         futures = [pool.submit(_compute_to_cache, t, s, solver_json, str(cache_dir), str(hydro_cache_dir))
                    for t, s in todo]
         for f in as_completed(futures):

@@ -37,7 +37,7 @@ def usable_cpus() -> int:
         return os.cpu_count() or 1
 
 
-def _init_worker() -> None:
+def init_single_thread_worker() -> None:
     """Library logging to stderr, then one thread per worker for OpenBLAS and capytaine's
     OpenMP (libgomp loaded first, so threadpoolctl finds it).
 
@@ -136,7 +136,7 @@ class TaskRunner:
         first = self._pool is None
         if first:
             self._pool = ProcessPoolExecutor(max_workers=self.n_jobs, mp_context=multiprocessing.get_context("spawn"),
-                                             initializer=_init_worker)
+                                             initializer=init_single_thread_worker)
         with _main_module_hidden() if first else contextlib.nullcontext():  # workers start on the first submits
             index = {self._pool.submit(self.fn, t): i for i, t in enumerate(tasks)}
         pending = set(index)
