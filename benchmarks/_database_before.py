@@ -83,10 +83,10 @@ def mass_matrix(p: HullParticulars) -> np.ndarray:
     Centre of gravity on the centre line at midship, ``z_G = KG - T``.
     """
     m = p.mass_kg
-    zg = (p.kg_m if p.kg_m is not None else p.draft_m) - p.draft_m
-    kxx = p.kxx_m if p.kxx_m is not None else 0.35 * p.beam_m
-    kyy = p.kyy_m if p.kyy_m is not None else 0.25 * p.length_pp_m
-    kzz = p.kzz_m if p.kzz_m is not None else 0.25 * p.length_pp_m
+    zg = (p.KG_m if p.KG_m is not None else p.draft_m) - p.draft_m
+    kxx = p.Kxx_m if p.Kxx_m is not None else 0.35 * p.B_m
+    kyy = p.Kyy_m if p.Kyy_m is not None else 0.25 * p.L_pp_m
+    kzz = p.Kzz_m if p.Kzz_m is not None else 0.25 * p.L_pp_m
     M = np.zeros((6, 6))
     M[:3, :3] = m * np.eye(3)
     M[0, 4] = M[4, 0] = m * zg
@@ -111,9 +111,9 @@ def hydrostatic_stiffness(p: HullParticulars, mesh, rho_kg_m3: float = 1025.0) -
     zb = np.sum(0.5 * c[:, 2] ** 2 * n[:, 2] * a) / vol
     il = -np.sum(c[:, 0] ** 2 * n[:, 2] * a)
     it = -np.sum(c[:, 1] ** 2 * n[:, 2] * a)
-    zg = (p.kg_m if p.kg_m is not None else p.draft_m) - p.draft_m
+    zg = (p.KG_m if p.KG_m is not None else p.draft_m) - p.draft_m
     rg = rho_kg_m3 * G_M_S2
-    gm_t = p.gm_m if p.gm_m is not None else zb + it / vol - zg
+    gm_t = p.GM_m if p.GM_m is not None else zb + it / vol - zg
     gm_l = zb + il / vol - zg
     C = np.zeros((6, 6))
     C[2, 2] = rg * awp
@@ -398,7 +398,7 @@ def default_frequencies_rad_s(p: HullParticulars, resolution: MeshResolution = P
     B is taken to fall linearly to 0 at omega = 0 below that); uniform spacing so the
     retardation integral has no gaps at the damping peaks.
     """
-    panel_m = p.length_pp_m / resolution.n_length
+    panel_m = p.L_pp_m / resolution.n_length
     omega_max = float(np.sqrt(2 * np.pi * G_M_S2 / (6.0 * panel_m)))
     omega_min = omega_max / n_omega
     if np.isfinite(water_depth_m):

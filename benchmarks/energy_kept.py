@@ -35,8 +35,8 @@ def main():
         w_max = float(s.omegas_rad_s[-1])
         kept = {f"{t:g}": round(float(cumulative_energy_m2(w_max / (2 * math.pi), 1.0, t) / zeroth_moment_m2(1.0)), 4)
                 for t in PERIODS_S}
-        rows.append({"hull": label, "L_pp_m": p.length_pp_m, "omega_max_rad_s": round(w_max, 3),
-                     "panel_length_m": round(p.length_pp_m / PRODUCTION_RESOLUTION.n_length, 2),
+        rows.append({"hull": label, "L_pp_m": p.L_pp_m, "omega_max_rad_s": round(w_max, 3),
+                     "panel_length_m": round(p.L_pp_m / PRODUCTION_RESOLUTION.n_length, 2),
                      "energy_share_kept_by_period_s": kept})
     need = {f"{t:g}": {"omega_95_rad_s": round(omega_for_share(0.95, t), 2),
                        "omega_99_rad_s": round(omega_for_share(0.99, t), 2),

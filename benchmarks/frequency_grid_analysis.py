@@ -10,6 +10,7 @@ import numpy as np
 import xarray as xr
 
 from calmberth.hydrodynamics import complex_var, interpolate_frequencies, with_reflection
+from calmberth.hydrodynamics.database import upgrade_stored
 from calmberth.hydrodynamics.cache import netcdf_engine
 from calmberth.motions.retardation import extend_damping_tail, retardation_kernel
 from frequency_grid import DENSE, N_PRODUCTION, dense_path, dense_settings
@@ -36,7 +37,7 @@ def _channels(d):
     """A, B (pairs over sqrt of diagonal peaks), exciting force (per channel peak): the
     normalisation of compare_databases, as one complex matrix (omega, channel)."""
     A, B = d.added_mass.values, d.radiation_damping.values
-    F = complex_var(d, "excitation_force").transpose("omega", "wave_direction", "influenced_dof").values
+    F = complex_var(d, "excitation_force").transpose("omega", "wave_direction_deg", "influenced_dof").values
     out = {}
     for name, X in (("added_mass", A), ("radiation_damping", B)):
         dd = np.sqrt(np.abs(np.einsum("wii->wi", X)).max(0))
@@ -87,7 +88,7 @@ def _kernel_change(ds, R):
 def analyse(labels):
     rows = []
     for label in labels:
-        ds = xr.open_dataset(dense_path(label), engine=netcdf_engine()).load()
+        ds = upgrade_stored(xr.open_dataset(dense_path(label), engine=netcdf_engine()).load())
         _, _, R = dense_settings(label)
         w = ds.omega.values
         row = {"hull": label, "omega_range_rad_s": [float(w[0]), float(w[-1])], "n_dense": DENSE,

@@ -550,7 +550,7 @@ def _berth(ship: Ship, water_depth_m: float | None, quay_reflection: float | Non
     # The BEM computes the drift the chosen model needs: far field in open water for the
     # superposition model, near field at the wall for the wall model.
     p, hs, refl = berth_settings(rec, _resolution(s.mesh), n_omega=s.n_omega, wave_angles_deg=angles, drift=drift,
-                                 drift_method="near_field" if s.drift_model == "near_field_wall" else "far_field_open")
+                                 drift_model=s.drift_model)
     return rec, p, hs, refl
 
 
@@ -685,7 +685,7 @@ def build_moored_ship(
         memory, memory_info = _identified_memory(omega, a_w, b_w, a_inf, s)
 
     # Excitation: capytaine's Re[X exp(-i w t)] -> our Re[conj(X) exp(+i w t)].
-    exc = np.conj(complex_var(ds, "excitation_force").transpose("omega", "wave_direction", "influenced_dof").values)
+    exc = np.conj(complex_var(ds, "excitation_force").transpose("omega", "wave_direction_deg", "influenced_dof").values)
     drift_6 = drift_coefficients_6dof(raw, refl, s.drift_model)
 
     layout = layout_from_ship(rec, design=s.mooring_layout)
@@ -785,7 +785,7 @@ def build_moored_ship(
     return MooredShip(
         ship=ship, hydro=ds, system=system, mass=m_mat, added_mass_inf=a_inf, stiffness=c_mat,
         viscous_damping=b_visc, equilibrium=x_eq, lines=lines, fenders=fenders, omega_rad_s=omega,
-        angles_deg=ds["wave_direction"].values.astype(float), excitation=exc, drift=drift_6, settings=s, info=info,
+        angles_deg=ds["wave_direction_deg"].values.astype(float), excitation=exc, drift=drift_6, settings=s, info=info,
         reference_point_m=reference_point_m(ship, s.motion_reference), memory=memory,
         wind=wind, wind_constant=wind_constant, rest_position=x_rest,
     )

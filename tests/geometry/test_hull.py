@@ -24,8 +24,8 @@ def test_mesh_volume_and_waterplane_within_2_percent(label, ship):
     # the analytic form hits Cb and Cw exactly (float round-off only)
     f = hull_form(p)
     cw = f.parallel_body_fraction + (1 - f.parallel_body_fraction) * f.waterline_exponent / (f.waterline_exponent + 1)
-    assert math.isclose(cw, p.waterplane_coefficient, rel_tol=1e-9)
-    assert math.isclose(cw * f.section_exponent / (f.section_exponent + 1), p.block_coefficient, rel_tol=1e-9)
+    assert math.isclose(cw, p.Cw, rel_tol=1e-9)
+    assert math.isclose(cw * f.section_exponent / (f.section_exponent + 1), p.Cb, rel_tol=1e-9)
 
 
 def test_coarse_test_mesh_also_within_2_percent():
@@ -76,7 +76,7 @@ def test_hull_is_fore_aft_and_port_starboard_symmetric(label, ship):
     from calmberth.geometry import waterline_half_breadth
 
     p = HullParticulars.from_catalogue(ship)
-    x = np.linspace(0.0, p.length_pp_m / 2, 101)
+    x = np.linspace(0.0, p.L_pp_m / 2, 101)
     assert np.array_equal(waterline_half_breadth(x, p), waterline_half_breadth(-x, p))
     v = hull_mesh(p, TEST_RESOLUTION, symmetric=True).merged().vertices
     key = {tuple(np.round(r, 6)) for r in v}

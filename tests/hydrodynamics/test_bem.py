@@ -20,7 +20,7 @@ from calmberth.progress import Cancelled
 def _hull(label):
     ship = catalogue_hull(label)
     p = HullParticulars.from_catalogue(ship, label)
-    yw = p.beam_m / 2 + ship["fender"]["height_mm"] / 1000.0 if ship.get("quay_reflection", 0.9) > 0 else None
+    yw = p.B_m / 2 + ship["fender"]["height_mm"] / 1000.0 if ship.get("quay_reflection", 0.9) > 0 else None
     return ship, p, yw
 
 
@@ -186,7 +186,7 @@ def test_bem_frequencies_are_checked():
     with pytest.raises(ValueError, match="increasing"):
         db.bem_frequencies_rad_s(_settings(ship, None, bem_omegas_rad_s=(1.4, 0.4)))
     with pytest.raises(ValueError, match="near-field"):
-        db.bem_frequencies_rad_s(_settings(ship, None, bem_omegas_rad_s=(0.4, 1.4), drift_method="near_field"))
+        db.bem_frequencies_rad_s(_settings(ship, None, bem_omegas_rad_s=(0.4, 1.4), drift_model="near_field_wall"))
     assert db.bem_frequencies_rad_s(_settings(ship, None)) == (0.4, 0.9, 1.4)
 
 

@@ -11,7 +11,7 @@ from calmberth.hydrodynamics.database import _solve_configuration, far_field_dri
 
 SHIP = catalogue_hull("general_cargo_10000")
 P = HullParticulars.from_catalogue(SHIP, "general_cargo_10000")
-YW = P.beam_m / 2 + SHIP["fender"]["height_mm"] / 1000.0
+YW = P.B_m / 2 + SHIP["fender"]["height_mm"] / 1000.0
 
 
 def _rel(a, b):
@@ -95,7 +95,7 @@ def test_retardation_function_of_known_damping():
 def test_open_water_near_field_drift_matches_far_field(free_floating):
     s = HydroSettings(water_depth_m=np.inf, wall_distance_m=None, omegas_rad_s=(0.8, 1.1),
                       wave_angles_deg=(30.0, 60.0), resolution=TEST_RESOLUTION, free_floating=free_floating,
-                      drift_method="near_field")
+                      drift_model="near_field_wall")
     r = _solve_configuration(P, s, wall=False)
     near = r["drift"]
     far = far_field_drift_open_water(r, s)

@@ -36,29 +36,34 @@ import numpy as np
 SEA_WATER_DENSITY_KG_M3 = 1025.0
 
 
+#: The particulars :meth:`HullParticulars.from_catalogue` takes from a catalogue record.
+_FROM_CATALOGUE = ("L_pp_m", "B_m", "draft_m", "Cb", "Cw", "displacement_t", "KG_m", "GM_m",
+                   "Kxx_m", "Kyy_m", "Kzz_m", "roll_damping_ratio")
+
+
 @dataclasses.dataclass(frozen=True)
 class HullParticulars:
     """Main particulars of one hull (SI units).
 
     Parameters
     ----------
-    length_pp_m : float
+    L_pp_m : float
         Length between perpendiculars [m].
-    beam_m : float
+    B_m : float
         Moulded breadth [m].
     draft_m : float
         Draft of the loading condition (ballast in TN-779) [m].
-    block_coefficient : float
+    Cb : float
         Cb = V / (L B T) [-].
-    waterplane_coefficient : float
+    Cw : float
         Cw = A_wp / (L B) [-].
     displacement_t : float or None
         Printed displacement [t] (for reporting only; the mesh matches L B T Cb).
-    kg_m : float or None
+    KG_m : float or None
         Height of the centre of gravity above the keel [m].
-    gm_m : float or None
+    GM_m : float or None
         Transverse metacentric height [m].
-    kxx_m, kyy_m, kzz_m : float or None
+    Kxx_m, Kyy_m, Kzz_m : float or None
         Radii of gyration about the x, y, z axes [m].
     roll_damping_ratio : float
         Viscous roll damping as a fraction of critical [-].
@@ -68,32 +73,36 @@ class HullParticulars:
         Free label.
     """
 
-    length_pp_m: float
-    beam_m: float
+    L_pp_m: float
+    B_m: float
     draft_m: float
-    block_coefficient: float
-    waterplane_coefficient: float
+    Cb: float
+    Cw: float
     displacement_t: float | None = None
-    kg_m: float | None = None
-    gm_m: float | None = None
-    kxx_m: float | None = None
-    kyy_m: float | None = None
-    kzz_m: float | None = None
+    KG_m: float | None = None
+    GM_m: float | None = None
+    Kxx_m: float | None = None
+    Kyy_m: float | None = None
+    Kzz_m: float | None = None
     roll_damping_ratio: float = 0.07
     water_density_kg_m3: float = SEA_WATER_DENSITY_KG_M3
     name: str = ""
 
     def __post_init__(self):
-        for f in ("length_pp_m", "beam_m", "draft_m"):
+        for f in ("L_pp_m", "B_m", "draft_m"):
             if not getattr(self, f) > 0:
                 raise ValueError(f"{f} must be positive")
-        if not 0 < self.block_coefficient < self.waterplane_coefficient <= 1:
+        if not 0 < self.Cb < self.Cw <= 1:
             raise ValueError("need 0 < Cb < Cw <= 1 for this hull form")
 
     # -- catalogue adapter -------------------------------------------------------------
     @classmethod
     def from_catalogue(cls, ship: Mapping[str, Any] | Any, name: str = "") -> "HullParticulars":
         """Build from a ``ships.json`` entry (mapping) or an object with the same attributes.
+
+        The fields carry the catalogue's names (the note's symbols of Appendix A, ``L_pp_m``,
+        ``B_m``, ``Cb``, ``KG_m`` ...), so this takes them over one to one: one vocabulary
+        for a hull's particulars from the data file to the mesh (docs/decisions.md).
 
         Parameters
         ----------
@@ -109,37 +118,20 @@ class HullParticulars:
                 ship = ship.model_dump(by_alias=True)
             else:
                 ship = {k: getattr(ship, k) for k in dir(ship) if not k.startswith("_")}
-
-        def get(key, default=None):
-            v = ship.get(key, default)
-            return None if v is None else float(v)
-
-        return cls(
-            length_pp_m=get("L_pp_m"),
-            beam_m=get("B_m"),
-            draft_m=get("draft_m"),
-            block_coefficient=get("Cb"),
-            waterplane_coefficient=get("Cw"),
-            displacement_t=get("displacement_t"),
-            kg_m=get("KG_m"),
-            gm_m=get("GM_m"),
-            kxx_m=get("Kxx_m"),
-            kyy_m=get("Kyy_m"),
-            kzz_m=get("Kzz_m"),
-            roll_damping_ratio=get("roll_damping_ratio", 0.07),
-            name=name,
-        )
+        taken = {f.name: float(ship[f.name]) for f in dataclasses.fields(cls)
+                 if f.name in _FROM_CATALOGUE and ship.get(f.name) is not None}
+        return cls(**taken, name=name)
 
     # -- derived quantities ------------------------------------------------------------
     @property
     def volume_m3(self) -> float:
         """Displaced volume L B T Cb [m^3] (the figure the mesh matches)."""
-        return self.length_pp_m * self.beam_m * self.draft_m * self.block_coefficient
+        return self.L_pp_m * self.B_m * self.draft_m * self.Cb
 
     @property
     def waterplane_area_m2(self) -> float:
         """Waterplane area L B Cw [m^2]."""
-        return self.length_pp_m * self.beam_m * self.waterplane_coefficient
+        return self.L_pp_m * self.B_m * self.Cw
 
     @property
     def mass_kg(self) -> float:
@@ -187,8 +179,8 @@ def hull_form(particulars: HullParticulars) -> HullForm:
     -------
     HullForm
     """
-    cw = particulars.waterplane_coefficient
-    cb = particulars.block_coefficient
+    cw = particulars.Cw
+    cb = particulars.Cb
     if cw >= 2.0 / 3.0:
         # parabolic ends (p = 2) and a parallel body fixed by Cw
         lam, p = min(3.0 * cw - 2.0, 0.9), 2.0
@@ -205,10 +197,10 @@ def waterline_half_breadth(x_m: np.ndarray, particulars: HullParticulars,
                            form: HullForm | None = None) -> np.ndarray:
     """Half-breadth of the waterline [m] at longitudinal positions ``x_m`` [m]."""
     form = form or hull_form(particulars)
-    half_l = particulars.length_pp_m / 2.0
+    half_l = particulars.L_pp_m / 2.0
     x_p = form.parallel_body_fraction * half_l
     u = np.clip((np.abs(x_m) - x_p) / (half_l - x_p), 0.0, 1.0)
-    return particulars.beam_m / 2.0 * (1.0 - u ** form.waterline_exponent)
+    return particulars.B_m / 2.0 * (1.0 - u ** form.waterline_exponent)
 
 
 def _section_parameters(n_girth: int, q: float) -> np.ndarray:
@@ -255,7 +247,7 @@ def hull_quarter_vertices_faces(particulars: HullParticulars, n_length: int, n_g
     faces : ndarray (m, 4) of int
     """
     form = hull_form(particulars)
-    half_l = particulars.length_pp_m / 2.0
+    half_l = particulars.L_pp_m / 2.0
     x_p = form.parallel_body_fraction * half_l
     xs = _stations(half_l, x_p, max(2, n_length // 2))
     zeta = _section_parameters(n_girth, form.section_exponent)
@@ -280,7 +272,7 @@ def lid_quarter_vertices_faces(particulars: HullParticulars, n_length: int, n_li
     The lid closes the interior free surface; it removes irregular frequencies [2]_.
     """
     form = hull_form(particulars)
-    half_l = particulars.length_pp_m / 2.0
+    half_l = particulars.L_pp_m / 2.0
     xs = _stations(half_l, form.parallel_body_fraction * half_l, max(2, n_length // 2))
     bw = waterline_half_breadth(xs, particulars, form)
     s = np.linspace(0.0, 1.0, n_lid_breadth + 1)
@@ -431,5 +423,5 @@ def first_irregular_frequency_rad_s(particulars: HullParticulars, g_m_s2: float 
     is omega^2 = g k coth(k T), k = pi sqrt(1/L^2 + 1/B^2) (mode (1,1)); with the lid the
     irregular frequencies are removed, this only says where they would be.
     """
-    k = math.pi * math.hypot(1.0 / particulars.length_pp_m, 1.0 / particulars.beam_m)
+    k = math.pi * math.hypot(1.0 / particulars.L_pp_m, 1.0 / particulars.B_m)
     return math.sqrt(g_m_s2 * k / math.tanh(k * particulars.draft_m))

@@ -12,7 +12,8 @@ Coordinate convention: x forward along the ship, y towards the quay, z up; origi
 the waterline. The quay wall is the plane y = B/2 + fender height (the fender line: the ship
 lies against the uncompressed fenders). Wave angle theta [deg] is the angle between the
 direction of wave propagation and the ship's x axis; the waves travel towards the quay
-(capytaine wave_direction = theta, in radians). Moments about the origin. SI units.
+(capytaine wave_direction = theta, in radians; the stored databases carry it in degrees as the
+coordinate ``wave_direction_deg``). Moments about the origin. SI units.
 """
 from calmberth.hydrodynamics.bodies import DOF_NAMES, MIRROR_SIGN, open_water_body, wall_body
 from calmberth.hydrodynamics.database import (

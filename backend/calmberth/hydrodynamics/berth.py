@@ -11,10 +11,10 @@ from calmberth.hydrodynamics.cache import load_or_compute
 from calmberth.hydrodynamics.database import HydroSettings, default_frequencies_rad_s, with_reflection
 
 
-def wall_distance_m(beam_m: float, fender_height_m: float) -> float:
+def wall_distance_m(B_m: float, fender_height_m: float) -> float:
     """Centre plane to quay wall [m]: half beam plus the fender height (ship at rest against
     uncompressed fenders, TN-779 Appendix B.1 fender heights)."""
-    return beam_m / 2.0 + fender_height_m
+    return B_m / 2.0 + fender_height_m
 
 
 def berth_settings(ship: Mapping[str, Any], resolution: MeshResolution = PRODUCTION_RESOLUTION,
@@ -27,7 +27,7 @@ def berth_settings(ship: Mapping[str, Any], resolution: MeshResolution = PRODUCT
     """
     p = HullParticulars.from_catalogue(ship)
     R = float(ship.get("quay_reflection", 0.9))
-    yw = wall_distance_m(p.beam_m, float(ship["fender"]["height_mm"]) / 1000.0) if R > 0 else None
+    yw = wall_distance_m(p.B_m, float(ship["fender"]["height_mm"]) / 1000.0) if R > 0 else None
     kw = dict(water_depth_m=float(ship["water_depth_m"]), wall_distance_m=yw,
               omegas_rad_s=default_frequencies_rad_s(p, resolution, n_omega, float(ship["water_depth_m"])), resolution=resolution)
     kw.update(overrides)

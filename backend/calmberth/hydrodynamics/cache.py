@@ -21,7 +21,7 @@ from pathlib import Path
 import xarray as xr
 
 from calmberth.geometry import HullParticulars
-from calmberth.hydrodynamics.database import HydroSettings, compute_database
+from calmberth.hydrodynamics.database import HydroSettings, compute_database, upgrade_stored
 
 #: Where databases are cached when nobody said otherwise.
 DEFAULT_DIRECTORY = Path.home() / ".cache" / "calmberth" / "hydro"
@@ -73,11 +73,35 @@ def cache_dir(directory: Path | str | None = None) -> Path:
     return d
 
 
+#: Field names as the key hashes them: the names the fields had when the key was first
+#: written.  A renamed field keeps its old name here, so renaming moves no stored database
+#: (the key is a storage format, not a vocabulary; tests/hydrodynamics/test_cache.py pins it).
+KEY_NAMES = {"L_pp_m": "length_pp_m", "B_m": "beam_m", "Cb": "block_coefficient",
+             "Cw": "waterplane_coefficient", "KG_m": "kg_m", "GM_m": "gm_m", "Kxx_m": "kxx_m",
+             "Kyy_m": "kyy_m", "Kzz_m": "kzz_m"}
+
+
+#: Values as the key hashes them, per field: (the stored field name, {value: stored value}).
+KEY_VALUES = {"drift_model": ("drift_method", {"open_water_superposition": "far_field_open",
+                                               "near_field_wall": "near_field"})}
+
+
+def _as_keyed(obj) -> dict:
+    """The fields of ``obj`` under their stored names and values (see :data:`KEY_NAMES`)."""
+    out = {}
+    for k, v in dataclasses.asdict(obj).items():
+        if k in KEY_VALUES:
+            k, values = KEY_VALUES[k]
+            v = values.get(v, v)
+        out[KEY_NAMES.get(k, k)] = v
+    return out
+
+
 def cache_key(p: HullParticulars, s: HydroSettings) -> str:
     """SHA-256 (first 20 hex digits) of the inputs, method version and capytaine version."""
     import capytaine as cpt
 
-    payload = {"hull": dataclasses.asdict(p), "settings": dataclasses.asdict(s),
+    payload = {"hull": _as_keyed(p), "settings": _as_keyed(s),
                "capytaine": cpt.__version__, "method": METHOD_VERSION}
     payload["hull"].pop("name", None)  # a label does not change the physics
     text = json.dumps(payload, sort_keys=True, default=str)
@@ -105,7 +129,7 @@ def load_or_compute(
     path = cache_dir(directory) / f"hydro_{cache_key(p, s)}.nc"
     if path.exists() and not refresh:
         with xr.open_dataset(path, engine=netcdf_engine()) as ds:
-            return ds.load()
+            return upgrade_stored(ds.load())
     ds = compute_database(p, s, n_jobs=n_jobs, progress=progress, cancelled=cancelled)
     ds.attrs["cache_key"] = path.stem
     tmp = path.with_suffix(f".{os.getpid()}.{id(ds)}.tmp")  # one per writer: processes may race

@@ -5,7 +5,9 @@ waterline), capytaine's time convention ``Re[x exp(-i omega t)]``.
 
 Wave angle ``theta`` [deg]: angle between the direction of wave propagation and the ship's
 x axis; the waves travel towards the quay (+y), i.e. capytaine ``wave_direction = theta``.
-The stored coordinate ``wave_direction`` holds theta in degrees (``attrs["units"] = "deg"``).
+The stored coordinate ``wave_direction_deg`` holds theta in degrees, beside capytaine's own
+``wave_direction`` in radians (databases written before the rename are upgraded on reading,
+:func:`calmberth.hydrodynamics.cache.upgrade_stored`).
 
 Depends on: :mod:`calmberth.catalogue` (the note's wave angles), :mod:`calmberth.geometry` (the
 hull mesh), :mod:`calmberth.hydrodynamics.bem` and ``.bodies`` (capytaine), ``.parallel``.
@@ -39,7 +41,10 @@ from calmberth.progress import CancelCheck, Progress
 G_M_S2 = GRAVITY_M_S2
 #: The note's wave angles (Table 3), from the package data [deg].
 WAVE_ANGLES_DEG = tuple(float(a) for a in load_catalogue().simulation_conditions["directions_deg"])
-DRIFT_METHODS = ("far_field_open", "near_field")
+#: The drift models a database can serve (the solver's ``drift_model``, one vocabulary):
+#: ``open_water_superposition`` needs the far-field drift of the open-water configuration,
+#: ``near_field_wall`` the near-field drift of both.
+DRIFT_MODELS = ("open_water_superposition", "near_field_wall")
 #: Directions of the Kochin functions over [0, 2 pi] for the far-field drift [-].
 N_THETA_KOCHIN = 361
 
@@ -63,13 +68,13 @@ class HydroSettings:
         Image-method implementation (see :func:`calmberth.hydrodynamics.bodies.wall_body`).
     drift : bool
         Compute mean drift forces.
-    drift_method : {"far_field_open", "near_field"}
-        ``far_field_open`` (default): Maruo's far-field drift from capytaine's Kochin functions,
-        open-water configuration only (what the open-water superposition drift model of
-        :mod:`calmberth.simulation` uses; the far field of a wall problem is no free outgoing
-        wave, so the quay-wall configuration gets NaN); cheap.  ``near_field``: Pinkster's
-        near-field pressure integration in both configurations (about 5 s per frequency and
-        configuration on the production mesh).
+    drift_model : {"open_water_superposition", "near_field_wall"}
+        The solver's drift model this database serves, and so how its drift is computed.
+        ``open_water_superposition`` (default): Maruo's far-field drift from capytaine's Kochin
+        functions, open-water configuration only (the far field of a wall problem is no free
+        outgoing wave, so the quay-wall configuration gets NaN); cheap.  ``near_field_wall``:
+        Pinkster's near-field pressure integration in both configurations (about 5 s per
+        frequency and configuration on the production mesh).
     rho_kg_m3 : float
         Water density [kg/m^3].
     free_floating : bool
@@ -83,7 +88,7 @@ class HydroSettings:
         Frequencies [rad/s] at which the BEM is solved; the database's ``omegas_rad_s`` between
         them are interpolated (see :func:`interpolate_frequencies`). None: solve at every
         ``omegas_rad_s``. Must contain the first and last of ``omegas_rad_s`` (no extrapolation);
-        needs ``drift_method="far_field_open"`` (or no drift): the near-field drift is computed
+        needs ``drift_model="open_water_superposition"`` (or no drift): the near-field drift is computed
         frequency by frequency.
     bem_tolerance : float or None
         Choose the BEM frequencies adaptively among ``omegas_rad_s`` (:func:`refine_frequencies`):
@@ -100,7 +105,7 @@ class HydroSettings:
     resolution: MeshResolution = PRODUCTION_RESOLUTION
     form: str = "symmetric"
     drift: bool = True
-    drift_method: str = "far_field_open"
+    drift_model: str = "open_water_superposition"
     rho_kg_m3: float = 1025.0
     free_floating: bool = True
     precision: str = "float32"
@@ -115,10 +120,10 @@ def mass_matrix(p: HullParticulars) -> np.ndarray:
     Centre of gravity on the centre line at midship, ``z_G = KG - T``.
     """
     m = p.mass_kg
-    zg = (p.kg_m if p.kg_m is not None else p.draft_m) - p.draft_m
-    kxx = p.kxx_m if p.kxx_m is not None else 0.35 * p.beam_m
-    kyy = p.kyy_m if p.kyy_m is not None else 0.25 * p.length_pp_m
-    kzz = p.kzz_m if p.kzz_m is not None else 0.25 * p.length_pp_m
+    zg = (p.KG_m if p.KG_m is not None else p.draft_m) - p.draft_m
+    kxx = p.Kxx_m if p.Kxx_m is not None else 0.35 * p.B_m
+    kyy = p.Kyy_m if p.Kyy_m is not None else 0.25 * p.L_pp_m
+    kzz = p.Kzz_m if p.Kzz_m is not None else 0.25 * p.L_pp_m
     M = np.zeros((6, 6))
     M[:3, :3] = m * np.eye(3)
     M[0, 4] = M[4, 0] = m * zg
@@ -143,9 +148,9 @@ def hydrostatic_stiffness(p: HullParticulars, mesh, rho_kg_m3: float = 1025.0) -
     zb = np.sum(0.5 * c[:, 2] ** 2 * n[:, 2] * a) / vol
     il = -np.sum(c[:, 0] ** 2 * n[:, 2] * a)
     it = -np.sum(c[:, 1] ** 2 * n[:, 2] * a)
-    zg = (p.kg_m if p.kg_m is not None else p.draft_m) - p.draft_m
+    zg = (p.KG_m if p.KG_m is not None else p.draft_m) - p.draft_m
     rg = rho_kg_m3 * G_M_S2
-    gm_t = p.gm_m if p.gm_m is not None else zb + it / vol - zg
+    gm_t = p.GM_m if p.GM_m is not None else zb + it / vol - zg
     gm_l = zb + il / vol - zg
     C = np.zeros((6, 6))
     C[2, 2] = rg * awp
@@ -256,8 +261,8 @@ class _Configuration:
     """
 
     def __init__(self, p: HullParticulars, s: HydroSettings, wall: bool):
-        if s.drift and s.drift_method not in DRIFT_METHODS:
-            raise ValueError(f"unknown drift_method {s.drift_method!r}")
+        if s.drift and s.drift_model not in DRIFT_MODELS:
+            raise ValueError(f"unknown drift_model {s.drift_model!r}")
         self.p, self.s, self.wall = p, s, wall
         self.yw = s.wall_distance_m if wall else 0.0
         self.body = wall_body(p, s.resolution, self.yw, form=s.form) if wall else open_water_body(p, s.resolution)
@@ -274,7 +279,7 @@ class _Configuration:
         # Kochin functions in open water whenever drift is wanted: the far-field drift, or its
         # check of the near-field one (far_field_drift_open_water); one matrix product
         self.kochin = bool(s.drift and not wall)
-        self.near_field = bool(s.drift and s.drift_method == "near_field")
+        self.near_field = bool(s.drift and s.drift_model == "near_field_wall")
         self.solver = make_solver(s.precision)
         self.theta = np.linspace(0.0, 2 * np.pi, N_THETA_KOCHIN)
         if self.near_field:  # geometry on the real hull for the near-field drift force
@@ -419,7 +424,7 @@ def _tasks(p, s, configs, omegas, reference=False) -> list:
 def bem_frequencies_rad_s(s: HydroSettings) -> tuple:
     """The frequencies the BEM solves for ``s`` [rad/s] (checked against the database grid)."""
     out = tuple(float(w) for w in s.omegas_rad_s)
-    if s.bem_tolerance is not None and s.drift and s.drift_method == "near_field":
+    if s.bem_tolerance is not None and s.drift and s.drift_model == "near_field_wall":
         raise ValueError("the near-field drift is computed at every frequency: no bem_tolerance")
     if s.bem_omegas_rad_s is None:
         if s.bem_tolerance is None:
@@ -431,7 +436,7 @@ def bem_frequencies_rad_s(s: HydroSettings) -> tuple:
         raise ValueError("bem_omegas_rad_s must be increasing, at least two frequencies")
     if bem[0] > out[0] + 1e-9 or bem[-1] < out[-1] - 1e-9:
         raise ValueError("bem_omegas_rad_s must span omegas_rad_s (interpolation only, no extrapolation)")
-    if s.drift and s.drift_method == "near_field" and bem != out:
+    if s.drift and s.drift_model == "near_field_wall" and bem != out:
         raise ValueError("the near-field drift is computed at every frequency: bem_omegas_rad_s must be None")
     return bem
 
@@ -491,7 +496,7 @@ def _refinement_channels(results: list) -> np.ndarray:
 def _drift_function(p, s: HydroSettings, wall: bool, inf: dict):
     """drift(omegas, results) of a configuration as :func:`_assemble` computes it, or None
     when the configuration has no (frequency-interpolated) drift."""
-    if not (s.drift and s.drift_method == "far_field_open" and not wall):
+    if not (s.drift and s.drift_model == "open_water_superposition" and not wall):
         return None
 
     def drift(omegas, results):
@@ -593,7 +598,7 @@ def _assemble(p: HullParticulars, s: HydroSettings, wall: bool, bem_omegas, freq
     out["rao"] = rao
     if "drift" not in out:
         out["drift"] = np.full((nw, nb, 3), np.nan)
-    if s.drift and s.drift_method == "far_field_open" and not wall:
+    if s.drift and s.drift_model == "open_water_superposition" and not wall:
         out["drift"] = far_field_drift_open_water(out, s)
     return out
 
@@ -721,7 +726,7 @@ def default_frequencies_rad_s(p: HullParticulars, resolution: MeshResolution = P
     B is taken to fall linearly to 0 at omega = 0 below that); uniform spacing so the
     retardation integral has no gaps at the damping peaks.
     """
-    panel_m = p.length_pp_m / resolution.n_length
+    panel_m = p.L_pp_m / resolution.n_length
     omega_max = float(np.sqrt(2 * np.pi * G_M_S2 / (6.0 * panel_m)))
     omega_min = omega_max / n_omega
     if np.isfinite(water_depth_m):
@@ -773,7 +778,7 @@ def compute_database(p: HullParticulars, settings: HydroSettings, solver=None, *
     -------
     xarray.Dataset
         Dims ``configuration`` ("open_water", "quay_wall"), ``omega`` [rad/s],
-        ``wave_direction`` (the wave angle theta [deg]), ``influenced_dof``, ``radiating_dof``,
+        ``wave_direction_deg`` (the wave angle theta [deg]), ``influenced_dof``, ``radiating_dof``,
         ``drift_dof`` (Surge, Sway, Yaw). Complex quantities are split in ``*_re``/``*_im``
         so the file is plain NetCDF4. Use :func:`with_reflection` to get the R-blended one.
     """
@@ -822,7 +827,7 @@ def compute_database(p: HullParticulars, settings: HydroSettings, solver=None, *
     omegas = np.asarray(settings.omegas_rad_s, float)
     dof = list(DOF_NAMES)
     dims_m = ("configuration", "omega", "influenced_dof", "radiating_dof")
-    dims_f = ("configuration", "omega", "wave_direction", "influenced_dof")
+    dims_f = ("configuration", "omega", "wave_direction_deg", "influenced_dof")
     fk, fd = stack("FK"), stack("FD")
     ds = xr.Dataset(
         {
@@ -836,10 +841,10 @@ def compute_database(p: HullParticulars, settings: HydroSettings, solver=None, *
             "diffraction_force_im": (dims_f, fd.imag, {"units": "N/m, N m/m"}),
             "excitation_force_re": (dims_f, (fk + fd).real, {"units": "N/m, N m/m"}),
             "excitation_force_im": (dims_f, (fk + fd).imag, {"units": "N/m, N m/m"}),
-            "drift_force": (("configuration", "omega", "wave_direction", "drift_dof"), stack("drift"),
+            "drift_force": (("configuration", "omega", "wave_direction_deg", "drift_dof"), stack("drift"),
                             {"units": "N/m^2, N m/m^2", "method": (
                                 "far-field (Maruo, capytaine Kochin), open water only; NaN next to the wall"
-                                if settings.drift_method == "far_field_open" else "near-field (Pinkster)")
+                                if settings.drift_model == "open_water_superposition" else "near-field (Pinkster)")
                              + (", free-floating motions" if settings.free_floating else ", restrained ship")}),
             "wavenumber": (("omega",), outs[names[0]]["wavenumber"], {"units": "rad/m"}),
             "mass_matrix": (("influenced_dof", "radiating_dof"), outs[names[0]]["M"], {"units": "kg, kg m, kg m^2"}),
@@ -848,7 +853,7 @@ def compute_database(p: HullParticulars, settings: HydroSettings, solver=None, *
         coords={
             "configuration": names,
             "omega": ("omega", omegas, {"units": "rad/s"}),
-            "wave_direction": ("wave_direction", np.asarray(settings.wave_angles_deg, float),
+            "wave_direction_deg": ("wave_direction_deg", np.asarray(settings.wave_angles_deg, float),
                                {"units": "deg", "long_name": "wave angle theta between propagation and ship x axis, towards +y (quay)"}),
             "influenced_dof": dof, "radiating_dof": dof, "drift_dof": ["Surge", "Sway", "Yaw"],
         },
@@ -919,6 +924,17 @@ def complex_var(ds: xr.Dataset, name: str) -> xr.DataArray:
     return ds[f"{name}_re"] + 1j * ds[f"{name}_im"]
 
 
+def upgrade_stored(ds: xr.Dataset) -> xr.Dataset:
+    """A database as this version names it, whichever version wrote it.
+
+    Databases written before the wave-angle coordinate was renamed call it ``wave_direction``
+    (in degrees, which read like capytaine's radians); the values are the same, so a stored
+    file keeps its cache key and is renamed in memory rather than recomputed."""
+    if "wave_direction" in ds.dims and "wave_direction_deg" not in ds.dims:
+        ds = ds.rename({"wave_direction": "wave_direction_deg"})
+    return ds
+
+
 def compare_databases(new: xr.Dataset, ref: xr.Dataset) -> dict:
     """Largest differences of ``new`` from ``ref`` per quantity -- what "the same database
     within 1 %" is measured on (docs/solver/hydrodynamics.md).
@@ -953,12 +969,13 @@ def compare_databases(new: xr.Dataset, ref: xr.Dataset) -> dict:
         scale[scale == 0] = 1.0
         return float((np.abs(a - b).max(axis=0) / scale)[ok].max())
 
+    new, ref = upgrade_stored(new), upgrade_stored(ref)
     by_cfg = {}
     for cfg in ref.configuration.values:
         n, r = new.sel(configuration=cfg), ref.sel(configuration=cfg)
-        fn = complex_var(n, "excitation_force").transpose("omega", "wave_direction", "influenced_dof").values
-        fr = complex_var(r, "excitation_force").transpose("omega", "wave_direction", "influenced_dof").values
-        dims = ("omega", "wave_direction", "drift_dof")
+        fn = complex_var(n, "excitation_force").transpose("omega", "wave_direction_deg", "influenced_dof").values
+        fr = complex_var(r, "excitation_force").transpose("omega", "wave_direction_deg", "influenced_dof").values
+        dims = ("omega", "wave_direction_deg", "drift_dof")
         by_cfg[str(cfg)] = {
             "added_mass": matrices(n.added_mass.values, r.added_mass.values),
             "radiation_damping": matrices(n.radiation_damping.values, r.radiation_damping.values),

@@ -53,12 +53,12 @@ def mean_drift_coefficients(raw, reflection: float, model: str) -> np.ndarray:
     ndarray (n_omega, n_angle, 3), zeros for a database computed without drift.
     """
     if "drift_force" not in raw:  # a database computed without drift (free-decay tests)
-        return np.zeros((raw.sizes["omega"], raw.sizes["wave_direction"], 3))
+        return np.zeros((raw.sizes["omega"], raw.sizes["wave_direction_deg"], 3))
     if model == "near_field_wall":
-        return with_reflection(raw, reflection)["drift_force"].transpose("omega", "wave_direction", "drift_dof").values
+        return with_reflection(raw, reflection)["drift_force"].transpose("omega", "wave_direction_deg", "drift_dof").values
     if model != "open_water_superposition":
         raise ValueError(f"unknown drift model {model!r} (one of {', '.join(DRIFT_MODELS)})")
-    d_open = raw["drift_force"].sel(configuration="open_water").transpose("omega", "wave_direction", "drift_dof").values
+    d_open = raw["drift_force"].sel(configuration="open_water").transpose("omega", "wave_direction_deg", "drift_dof").values
     mirror = np.array([{"Surge": 1.0, "Sway": -1.0, "Yaw": -1.0}[str(n)] for n in raw["drift_dof"].values])
     return d_open * (1.0 + reflection**2 * mirror)
 
