@@ -45,14 +45,26 @@ from pathlib import Path
 from distributed import Client, LocalCluster, get_task_stream
 
 from calmberth.allowable.request import SolverSettings, catalogue_request
-from calmberth.allowable.sweep import compute_table, sweep_tasks, table_hydro_inputs, table_model
+from calmberth.allowable.sweep import InProcessSweep, compute_table, sweep_tasks, table_hydro_inputs, table_model
 from calmberth.hydrodynamics import cache as hydro_cache
 from calmberth.jobs.dask_sweep import DaskSweep, default_cases_per_task
 from calmberth.validation import all_cases
 
 RESULTS = Path(__file__).resolve().parent / "results" / "dask.json"
-#: A hydrodynamic database on one worker core, production mesh [s] (assumption, see below).
-HYDRO_TASK_S = 60.0
+#: A hydrodynamic database on one worker core, production mesh [s]: measured 43 s alone and
+#: about 46 s with two side by side, one thread each (benchmarks/results/catalogue_cold.json).
+HYDRO_TASK_S = 46.0
+
+
+class InProcessSameTasks(InProcessSweep):
+    """The in-process executor cutting the sweep into the cluster's tasks: what separates Dask's
+    own cost from the cost of smaller batches (a time loop vectorised over fewer cases)."""
+
+    def __init__(self, cases_per_task: int) -> None:
+        self._cases_per_task = cases_per_task
+
+    def cases_per_task(self, request):
+        return self._cases_per_task
 
 
 def load() -> list[float]:
@@ -148,6 +160,8 @@ def main() -> None:
     report["cluster_start_s"] = round(time.perf_counter() - t0, 2)
     sweeps = {n: DaskSweep(c, cases_per_task=per_task) for n, (_, c) in clusters.items()}
     ref = compute_table(req)
+    same_tasks = InProcessSameTasks(per_task)
+    assert compute_table(req, executor=same_tasks).table_m == ref.table_m, "batching changed the table"
     for n, sw in sweeps.items():  # warm: the workers' first tasks load the compiled loop
         warm = compute_table(req, executor=sw)
         assert warm.components == ref.components and warm.table_m == ref.table_m, "cluster table differs"
@@ -156,11 +170,13 @@ def main() -> None:
     rounds, streams = [], {1: [], 2: []}
     for r in range(args.rounds):
         row: dict = {}
-        for what in ("in_process", "dask_2", "dask_1"):
+        for what in ("in_process", "in_process_same_tasks", "dask_2", "dask_1"):
             before = load()
             t0 = time.perf_counter()
             if what == "in_process":
                 compute_table(req)
+            elif what == "in_process_same_tasks":
+                compute_table(req, executor=same_tasks)
             else:
                 n = int(what[-1])
                 with get_task_stream(clusters[n][1]) as ts:
@@ -175,10 +191,16 @@ def main() -> None:
         return statistics.median(r[what]["wall_s"] for r in rounds)
 
     t_in, t_d2, t_d1 = med("in_process"), med("dask_2"), med("dask_1")
-    report["median_wall_s"] = {"in_process": t_in, "dask_2_workers": t_d2, "dask_1_worker": t_d1}
+    t_same = med("in_process_same_tasks")
+    report["median_wall_s"] = {"in_process": t_in, "in_process_same_tasks": t_same, "dask_2_workers": t_d2,
+                               "dask_1_worker": t_d1}
     report["ratio_in_process_over_dask_2"] = round(t_in / t_d2, 3)
     report["efficiency_2_workers"] = round(t_in / (2 * t_d2), 3)
     report["overhead_1_worker"] = round(t_d1 / t_in - 1, 3)
+    # Dask's own cost at equal work: the 1-worker cluster against this process running the very
+    # same tasks one after another (the rest of overhead_1_worker is the smaller batches)
+    report["overhead_1_worker_same_tasks"] = round(t_d1 / t_same - 1, 3)
+    report["cost_of_task_batching_in_process"] = round(t_same / t_in - 1, 3)
 
     # task times (the 1-worker cluster: no competition between the workers for the 2 cores)
     model_s, per_case = [], []
@@ -234,12 +256,12 @@ def main() -> None:
         "workers": sim,
         "assumptions": [
             f"a batch task takes the measured median time per case ({pc * 1000:.2f} ms per 1,800 s record, "
-            "1-worker cluster on this shared machine) times its cases; tasks as default_cases_per_task cuts them "
+            "1-worker cluster) times its cases; tasks as default_cases_per_task cuts them "
             "(very large ships: 8 heights, more tasks)",
             f"a model task from a cached database: the measured median {model_cached:.2f} s; a hydrodynamic "
-            f"database (production mesh) on one worker core: {HYDRO_TASK_S:.0f} s per hull (assumed: issue 11's "
-            "target of <= 30 s per hull on 2 cores; benchmarks/results/hydrodynamics.json measured 36-185 s wall "
-            "with 2 processes under a load average of 12-14)",
+            f"database (production mesh) on one worker core: {HYDRO_TASK_S:.0f} s per hull (measured on a quiet "
+            "machine: 43 s alone, about 46 s with two side by side, one thread each; benchmarks/results/"
+            "catalogue_cold.json)",
             f"catalogue: the 40 cases of calmberth validate --cases all, every table submitted at once; from cold "
             f"one database task per hull ({n_hulls} distinct cache keys: tables of one hull share the task), cached: "
             "0.2 s to read one",
@@ -253,12 +275,14 @@ def main() -> None:
         ],
     }
     report["uptime_end"] = uptime()
-    report["quiet_machine"] = False if max(load()[0], *(r["in_process"]["load_before"][0] for r in rounds)) > 1.5 else True
+    # the benchmark itself keeps up to two cores busy (the 2-worker cluster): above 2.5 something else ran
+    report["quiet_machine"] = max(load()[0], *(r["in_process"]["load_before"][0] for r in rounds)) <= 2.5
     for cl, c in clusters.values():
         c.close()
         cl.close()
     Path(args.out).write_text(json.dumps(report, indent=1) + "\n", encoding="utf-8")
     print(json.dumps({k: report[k] for k in ("median_wall_s", "ratio_in_process_over_dask_2", "overhead_1_worker",
+                                              "overhead_1_worker_same_tasks", "cost_of_task_batching_in_process",
                                               "efficiency_2_workers")}, indent=1))
     print(json.dumps(sim, indent=1))
 
