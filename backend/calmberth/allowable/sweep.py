@@ -101,7 +101,11 @@ def sweep_tasks(request: TableRequest, cases_per_task: int | None = None) -> lis
     equal tasks of about that many cases (at least one group each).  A case's result does not
     depend on the other cases of its task as long as its group is whole (the compiled loop
     runs the cases independently; the group's force records are one matrix product either
-    way), so both batchings give the same table bit for bit (tests/allowable/test_sweep.py).
+    way), so with the state-space memory both batchings give the same table bit for bit.  The
+    numpy convolution is one BLAS product over the task's cases per time step, and some BLAS
+    kernels (OpenBLAS on AVX-512) round its last bits differently for another number of
+    columns: there the batchings agree to round-off, about 1e-14 relative
+    (tests/allowable/test_sweep.py).
     """
     index = _grid_index(request)
     n_all = len(index)
