@@ -24,7 +24,8 @@ import numpy as np
 
 from calmberth.allowable.comparison import DEFAULT_ERRATA, Errata, compare_with_published
 from calmberth.allowable.request import SolverSettings, catalogue_request
-from calmberth.allowable.sweep import SweepExecutor, compute_table, compute_table_cached, table_cache_path
+from calmberth.allowable.sweep import (SweepExecutor, compute_table, compute_table_cached, table_cache_path,
+                                      table_hydro_inputs)
 from calmberth.allowable.table import ComputedTable
 from calmberth.catalogue import load_catalogue
 from calmberth.hydrodynamics import cache as hydro_cache
@@ -177,16 +178,32 @@ def run_validation(
     return _summarise(tables, comparisons, solver, time.perf_counter() - t_all)
 
 
-def _compute_to_cache(case_type: str, size: float, solver_json: str | None, cache_dir: str,
-                      hydro_cache_dir: str) -> tuple[str, float, float]:
-    """Worker process: compute one case's table into the cache (a fresh interpreter: it is told
-    where the hydrodynamic databases are)."""
+def _compute_to_cache(cases: list[tuple[str, float]], solver_json: str | None, cache_dir: str,
+                      hydro_cache_dir: str) -> list[tuple[str, float, float]]:
+    """Worker process: compute the tables of cases that share one hydrodynamic database into
+    the cache, one after another (a fresh interpreter: it is told where the databases are)."""
     hydro_cache.configure(hydro_cache_dir)
     solver = None if solver_json is None else SolverSettings.model_validate_json(solver_json)
-    t0 = time.perf_counter()
-    # one BEM process inside each worker: the workers are the parallelism (one per core)
-    compute_table_cached(catalogue_request(case_type, size, solver=solver), Path(cache_dir), n_jobs=1)
-    return case_type, size, time.perf_counter() - t0
+    out = []
+    for case_type, size in cases:
+        t0 = time.perf_counter()
+        # one BEM process inside each worker: the workers are the parallelism (one per core)
+        compute_table_cached(catalogue_request(case_type, size, solver=solver), Path(cache_dir), n_jobs=1)
+        out.append((case_type, size, time.perf_counter() - t0))
+    return out
+
+
+def cases_by_database(cases: Iterable[tuple[str, float]],
+                      solver: SolverSettings | None = None) -> list[list[tuple[str, float]]]:
+    """The cases in groups that read one hydrodynamic database (the container LO/LO and RO/RO
+    hulls of one size), largest grids first (very large ships: 8 heights), so that no worker
+    process idles at the end.  A group goes to one worker, in turn: side by side, two workers
+    computed the same database twice (4 of the catalogue's 36 databases, about 3 min of CPU)."""
+    groups: dict[str, list[tuple[str, float]]] = {}
+    for t, s in cases:
+        p, hs = table_hydro_inputs(catalogue_request(t, s, solver=solver))
+        groups.setdefault(hydro_cache.cache_key(p, hs), []).append((t, s))
+    return sorted(groups.values(), key=lambda g: (-max(catalogue_request(t, s).grid.n_cases for t, s in g), -len(g)))
 
 
 def _compute_in_processes(cases: list[tuple[str, float]], solver: SolverSettings | None, cache_dir: Path,
@@ -196,20 +213,19 @@ def _compute_in_processes(cases: list[tuple[str, float]], solver: SolverSettings
 
     cache_dir.mkdir(parents=True, exist_ok=True)
     todo = [(t, s) for t, s in cases if not table_cache_path(catalogue_request(t, s, solver=solver), cache_dir).exists()]
-    # the largest grids (very large ships: 8 heights) first, so that no worker idles at the end
-    todo.sort(key=lambda c: -catalogue_request(c[0], c[1]).grid.n_cases)
+    order = cases_by_database(todo, solver)
     solver_json = None if solver is None else solver.model_dump_json()
     # spawn: a clean interpreter per worker (no inherited threads or open database handles);
     # one OpenMP/BLAS thread each: the workers are the parallelism, and two workers of two
-    # threads each on two cores spent ~70 s per case instead of ~45 s (libgomp spins when
+    # threads each on two cores spent ~70 s per case instead of ~46 s (libgomp spins when
     # oversubscribed; benchmarks/results/catalogue_cold.json)
     with ProcessPoolExecutor(max_workers=processes, mp_context=multiprocessing.get_context("spawn"),
                              initializer=init_single_thread_worker) as pool:
-        futures = [pool.submit(_compute_to_cache, t, s, solver_json, str(cache_dir), str(hydro_cache_dir))
-                   for t, s in todo]
+        futures = [pool.submit(_compute_to_cache, g, solver_json, str(cache_dir), str(hydro_cache_dir))
+                   for g in order]
         for f in as_completed(futures):
-            t, s, dt = f.result()
-            log(f"{t} {s:g}: computed in {dt:.0f} s")
+            for t, s, dt in f.result():
+                log(f"{t} {s:g}: computed in {dt:.0f} s")
 
 
 def agreement(differences_m: Iterable[float]) -> dict[str, Any]:

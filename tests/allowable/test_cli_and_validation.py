@@ -15,7 +15,7 @@ from pathlib import Path
 import pytest
 
 from calmberth.allowable.request import SolverSettings
-from calmberth.validation import SUBSET, run_validation, write_report
+from calmberth.validation import SUBSET, all_cases, cases_by_database, run_validation, write_report
 
 # Two records per sea state: the averaging path at half the cost of the default four.
 FAST = SolverSettings(duration_s=240.0, ramp_s=60.0, mesh="coarse", n_components=100, n_records=2)
@@ -130,3 +130,15 @@ def test_validation_subset(env, tmp_path):
     write_report(report, tmp_path)
     text = (tmp_path / "tn779_tables_5_11.md").read_text()
     assert "within ±0.05 m" in text and "general_cargo 10000" in text
+
+
+def test_cases_that_share_a_database_go_to_one_worker_largest_grids_first():
+    groups = cases_by_database(all_cases())
+    assert sorted(c for g in groups for c in g) == sorted(all_cases())
+    # the container LO/LO and RO/RO ships of one size lie on one hull at one berth: one group each
+    # (the catalogue's 40 cases read 36 databases)
+    assert len(groups) == 36
+    shared = sorted(sorted(g) for g in groups if len(g) > 1)
+    assert shared == [[("container_lolo", s), ("container_roro_side", s)] for s in (20000, 30000, 40000, 50000)]
+    # very large ships (8 heights) come first
+    assert groups[0][0][1] >= 100000
