@@ -190,3 +190,18 @@ def test_core_reads_neither_the_environment_nor_settings():
             elif isinstance(node, ast.Import) and any(a.name == "calmberth.settings" for a in node.names):
                 offenders.append(f"{rel}:{node.lineno}: imports calmberth.settings")
     assert not offenders, offenders
+
+
+def test_one_literal_g_and_one_tonne_force_in_the_backend():
+    # issue 10: "one literal g in the backend" -- the numbers, not their mention in prose
+    import io
+    import tokenize
+
+    found = []
+    for path in PKG.rglob("*.py"):
+        if path.name == "constants.py" and path.parent == PKG:
+            continue
+        for tok in tokenize.generate_tokens(io.StringIO(path.read_text(encoding="utf-8")).readline):
+            if tok.type == tokenize.NUMBER and tok.string in ("9.81", "9.8", "9.80665", "9806.65"):
+                found.append(f"{path.relative_to(PKG)}:{tok.start[0]} {tok.string}")
+    assert not found, found

@@ -1,6 +1,6 @@
 """calmberth.geometry -- one job: turn catalogue particulars into a panel mesh of the hull.
 
-Depends on: numpy, capytaine (mesh classes only). Used by: calmberth.hydrodynamics.
+Depends on: numpy, capytaine (mesh classes only), calmberth.constants. Used by: calmberth.hydrodynamics.
 
 Coordinates: x forward along the ship, y to starboard (the quay side), z up; origin midship on
 the waterline. SI units throughout ([m], [m^2], [m^3], [kg]).

@@ -32,8 +32,7 @@ from typing import Any
 
 import numpy as np
 
-#: Sea-water density used by the catalogue's displacement figures [kg/m^3].
-SEA_WATER_DENSITY_KG_M3 = 1025.0
+from calmberth.constants import GRAVITY_M_S2, SEA_WATER_DENSITY_KG_M3
 
 
 #: The particulars :meth:`HullParticulars.from_catalogue` takes from a catalogue record.
@@ -416,7 +415,7 @@ def form_check(particulars: HullParticulars, resolution: MeshResolution = PRODUC
     }
 
 
-def first_irregular_frequency_rad_s(particulars: HullParticulars, g_m_s2: float = 9.81) -> float:
+def first_irregular_frequency_rad_s(particulars: HullParticulars, g_m_s2: float = GRAVITY_M_S2) -> float:
     """Lowest irregular frequency of the interior box problem [rad/s] (without lid).
 
     For a box of length L, beam B, draft T the first interior sloshing eigenfrequency

@@ -30,7 +30,7 @@ import numpy as np
 import xarray as xr
 
 from calmberth.catalogue import load_catalogue
-from calmberth.constants import GRAVITY_M_S2
+from calmberth.constants import GRAVITY_M_S2, SEA_WATER_DENSITY_KG_M3
 from calmberth.geometry import HullParticulars, MeshResolution, PRODUCTION_RESOLUTION, hull_mesh
 from calmberth.hydrodynamics.bem import BodyGeometry, solve_batch
 from calmberth.hydrodynamics.bodies import DOF_NAMES, open_water_body, wall_body
@@ -106,7 +106,7 @@ class HydroSettings:
     form: str = "symmetric"
     drift: bool = True
     drift_model: str = "open_water_superposition"
-    rho_kg_m3: float = 1025.0
+    rho_kg_m3: float = SEA_WATER_DENSITY_KG_M3
     free_floating: bool = True
     precision: str = "float32"
     bem_omegas_rad_s: tuple | None = None
@@ -135,7 +135,7 @@ def mass_matrix(p: HullParticulars) -> np.ndarray:
     return M
 
 
-def hydrostatic_stiffness(p: HullParticulars, mesh, rho_kg_m3: float = 1025.0) -> np.ndarray:
+def hydrostatic_stiffness(p: HullParticulars, mesh, rho_kg_m3: float = SEA_WATER_DENSITY_KG_M3) -> np.ndarray:
     """6x6 hydrostatic + gravity stiffness about the origin [N/m, N, N m].
 
     Heave and pitch from the mesh; roll from the catalogue GM (the ballast GM that gives the
