@@ -31,6 +31,7 @@ from pathlib import Path
 
 from calmberth.geometry import PRODUCTION_RESOLUTION, catalogue_hull
 from calmberth.hydrodynamics import berth_settings, check_frequency_grid, compare_databases, compute_database, with_reflection
+from calmberth.hydrodynamics.database import upgrade_stored
 
 sys.path.insert(0, str(Path(__file__).parent))
 import _database_before as before_db  # noqa: E402
@@ -65,7 +66,7 @@ def bench(label: str, n_jobs: int, with_before: bool = True) -> dict:
         old_fields = {f.name for f in dataclasses.fields(before_db.HydroSettings)}
         s_old = before_db.HydroSettings(**{k: v for k, v in s.__dict__.items() if k in old_fields})
         before, row["before"] = _timed(lambda: before_db.compute_database(p, s_old))
-        diff = compare_databases(after, before)
+        diff = compare_databases(after, upgrade_stored(before))  # the old code names the angle wave_direction
         row["after_vs_before"] = {k: (v if k == "by_configuration" else float(f"{v:.3g}")) for k, v in diff.items()}
         row["speed_up_wall"] = round(row["before"]["wall_s"] / row["after"]["wall_s"], 2)
     row["frequency_grid_check"] = check_frequency_grid(with_reflection(after, R))

@@ -200,10 +200,13 @@ def cases_by_database(cases: Iterable[tuple[str, float]],
     process idles at the end.  A group goes to one worker, in turn: side by side, two workers
     computed the same database twice (4 of the catalogue's 36 databases, about 3 min of CPU)."""
     groups: dict[str, list[tuple[str, float]]] = {}
+    grid_cases: dict[str, int] = {}
     for t, s in cases:
-        p, hs = table_hydro_inputs(catalogue_request(t, s, solver=solver))
-        groups.setdefault(hydro_cache.cache_key(p, hs), []).append((t, s))
-    return sorted(groups.values(), key=lambda g: (-max(catalogue_request(t, s).grid.n_cases for t, s in g), -len(g)))
+        req = catalogue_request(t, s, solver=solver)
+        key = hydro_cache.cache_key(*table_hydro_inputs(req))
+        groups.setdefault(key, []).append((t, s))
+        grid_cases[key] = max(grid_cases.get(key, 0), req.grid.n_cases)
+    return [groups[k] for k in sorted(groups, key=lambda k: (-grid_cases[k], -len(groups[k])))]
 
 
 def _compute_in_processes(cases: list[tuple[str, float]], solver: SolverSettings | None, cache_dir: Path,

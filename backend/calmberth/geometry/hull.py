@@ -35,11 +35,6 @@ import numpy as np
 from calmberth.constants import GRAVITY_M_S2, SEA_WATER_DENSITY_KG_M3
 
 
-#: The particulars :meth:`HullParticulars.from_catalogue` takes from a catalogue record.
-_FROM_CATALOGUE = ("L_pp_m", "B_m", "draft_m", "Cb", "Cw", "displacement_t", "KG_m", "GM_m",
-                   "Kxx_m", "Kyy_m", "Kzz_m", "roll_damping_ratio")
-
-
 @dataclasses.dataclass(frozen=True)
 class HullParticulars:
     """Main particulars of one hull (SI units).
@@ -117,8 +112,9 @@ class HullParticulars:
                 ship = ship.model_dump(by_alias=True)
             else:
                 ship = {k: getattr(ship, k) for k in dir(ship) if not k.startswith("_")}
+        # every field but the label and the water density (the catalogue's is the default)
         taken = {f.name: float(ship[f.name]) for f in dataclasses.fields(cls)
-                 if f.name in _FROM_CATALOGUE and ship.get(f.name) is not None}
+                 if f.name not in ("name", "water_density_kg_m3") and ship.get(f.name) is not None}
         return cls(**taken, name=name)
 
     # -- derived quantities ------------------------------------------------------------

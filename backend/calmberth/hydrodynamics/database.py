@@ -969,7 +969,6 @@ def compare_databases(new: xr.Dataset, ref: xr.Dataset) -> dict:
         scale[scale == 0] = 1.0
         return float((np.abs(a - b).max(axis=0) / scale)[ok].max())
 
-    new, ref = upgrade_stored(new), upgrade_stored(ref)
     by_cfg = {}
     for cfg in ref.configuration.values:
         n, r = new.sel(configuration=cfg), ref.sel(configuration=cfg)
