@@ -35,12 +35,13 @@ def rigid_motion(points: np.ndarray, dof_index: int, centre: np.ndarray) -> np.n
     return np.cross(_DIRECTIONS[dof_index - 3], points - centre)
 
 
-def open_water_body(particulars: HullParticulars, resolution: MeshResolution):
-    """Ship alone (dolphin berth, no wall): nested-symmetric mesh, rigid DOFs about the origin."""
+def open_water_body(particulars: HullParticulars, resolution: MeshResolution, *, lid: bool = True):
+    """Ship alone (dolphin berth, no wall): nested-symmetric mesh, rigid DOFs about the origin;
+    ``lid``: with the interior lid (irregular-frequency removal)."""
     import capytaine as cpt
 
     mesh = hull_mesh(particulars, resolution, symmetric=True)
-    lid = lid_mesh(particulars, resolution, symmetric=True)
+    lid = lid_mesh(particulars, resolution, symmetric=True) if lid else None
     return cpt.FloatingBody(mesh=mesh, lid_mesh=lid,
                             dofs=cpt.rigid_body_dofs(rotation_center=(0.0, 0.0, 0.0)),
                             name="ship_open_water")
@@ -91,7 +92,7 @@ def _mirrored_dofs(centres: np.ndarray, wall_distance_m: float, real_only: bool 
 
 
 def wall_body(particulars: HullParticulars, resolution: MeshResolution, wall_distance_m: float,
-              *, form: str = "symmetric"):
+              *, form: str = "symmetric", lid: bool = True):
     """Ship + image body in the wall frame.
 
     Parameters
@@ -107,6 +108,8 @@ def wall_body(particulars: HullParticulars, resolution: MeshResolution, wall_dis
         one plain mesh (dense solve), radiating DOFs ``"Pair_<dof>"`` and influenced DOFs
         ``"<dof>"`` defined on the real hull only. The two forms are independent paths to the
         same answer and are compared in the tests.
+    lid : bool
+        With the interior lids of ship and image (irregular-frequency removal).
 
     Returns
     -------
@@ -114,12 +117,13 @@ def wall_body(particulars: HullParticulars, resolution: MeshResolution, wall_dis
     """
     import capytaine as cpt
 
-    hull, lid = wall_union_meshes(particulars, resolution, wall_distance_m)
+    hull, lid_union = wall_union_meshes(particulars, resolution, wall_distance_m)
+    lid = lid_union if lid else None
     if form == "symmetric":
         dofs = _mirrored_dofs(hull.faces_centers, wall_distance_m)
         return cpt.FloatingBody(mesh=hull, lid_mesh=lid, dofs=dofs, name="ship_wall_symmetric")
     if form == "explicit":
-        hull, lid = hull.merged(), lid.merged()
+        hull, lid = hull.merged(), (lid.merged() if lid is not None else None)
         pair = _mirrored_dofs(hull.faces_centers, wall_distance_m)
         real = _mirrored_dofs(hull.faces_centers, wall_distance_m, real_only=True)
         dofs = {f"Pair_{k}": v for k, v in pair.items()}

@@ -86,10 +86,17 @@ KEY_VALUES = {"drift_model": ("drift_method", {"open_water_superposition": "far_
                                                "near_field_wall": "near_field"})}
 
 
+#: Fields added after databases were stored, with the value that means "as before": left out of
+#: the key at that value, so that the databases stored before them keep their keys.
+KEY_OMITTED_AT = {"lid_from_irregular_ratio": None}
+
+
 def _as_keyed(obj) -> dict:
     """The fields of ``obj`` under their stored names and values (see :data:`KEY_NAMES`)."""
     out = {}
     for k, v in dataclasses.asdict(obj).items():
+        if k in KEY_OMITTED_AT and v == KEY_OMITTED_AT[k]:
+            continue
         if k in KEY_VALUES:
             k, values = KEY_VALUES[k]
             v = values.get(v, v)

@@ -31,7 +31,7 @@ import xarray as xr
 
 from calmberth.catalogue import load_catalogue
 from calmberth.constants import GRAVITY_M_S2, SEA_WATER_DENSITY_KG_M3
-from calmberth.geometry import HullParticulars, MeshResolution, PRODUCTION_RESOLUTION, hull_mesh
+from calmberth.geometry import HullParticulars, MeshResolution, PRODUCTION_RESOLUTION, first_irregular_frequency_rad_s, hull_mesh
 from calmberth.hydrodynamics.bem import BodyGeometry, solve_batch
 from calmberth.hydrodynamics.bodies import DOF_NAMES, open_water_body, wall_body
 from calmberth.hydrodynamics.parallel import TaskRunner, run_tasks, usable_cpus
@@ -96,6 +96,16 @@ class HydroSettings:
         midpoint the interpolation predicts worse than this relative error of A, B or the
         exciting force (measured as in :func:`compare_databases`), per configuration. None:
         no refinement.
+    lid_from_irregular_ratio : float or None
+        Solve with the interior lid only from this fraction of the hull's first irregular
+        frequency (:func:`calmberth.geometry.first_irregular_frequency_rad_s`) upwards, the hull
+        alone below (216 of 792 panels fewer per ship, about half the Green-function work of
+        those frequencies). None (default): the lid at every frequency. Measured on the
+        production mesh (benchmarks/results/bem_options.json): dropping the lid changes A, B and
+        F by 0.2-0.4 % at 0.3 omega_irr and by over 1 % above 0.32-0.41 omega_irr (the lid
+        improves the discretised solution at every frequency, not only near the irregular ones);
+        at 0.3 (6 of 24 frequencies) a whole database takes 3-16 % less CPU. omega = inf (A_inf)
+        always has the lid.
     """
 
     water_depth_m: float
@@ -111,6 +121,18 @@ class HydroSettings:
     precision: str = "float32"
     bem_omegas_rad_s: tuple | None = None
     bem_tolerance: float | None = None
+    lid_from_irregular_ratio: float | None = None
+
+    def __post_init__(self):
+        r = self.lid_from_irregular_ratio
+        if r is not None and not 0.0 < float(r) <= 1.0:
+            raise ValueError(f"lid_from_irregular_ratio must lie in (0, 1], got {r!r}")
+
+    def lid_at(self, p: HullParticulars, omega_rad_s: float) -> bool:
+        """Whether the BEM solve at ``omega_rad_s`` [rad/s] has the interior lid."""
+        if self.lid_from_irregular_ratio is None or np.isinf(omega_rad_s):
+            return True
+        return bool(omega_rad_s >= self.lid_from_irregular_ratio * first_irregular_frequency_rad_s(p))
 
 
 # ----------------------------------------------------------------------------- mass & statics
@@ -260,12 +282,13 @@ class _Configuration:
         Only the wall-even problems are solved (symmetric wall form, see :mod:`.bem`).
     """
 
-    def __init__(self, p: HullParticulars, s: HydroSettings, wall: bool):
+    def __init__(self, p: HullParticulars, s: HydroSettings, wall: bool, lid: bool = True):
         if s.drift and s.drift_model not in DRIFT_MODELS:
             raise ValueError(f"unknown drift_model {s.drift_model!r}")
-        self.p, self.s, self.wall = p, s, wall
+        self.p, self.s, self.wall, self.lid = p, s, wall, lid
         self.yw = s.wall_distance_m if wall else 0.0
-        self.body = wall_body(p, s.resolution, self.yw, form=s.form) if wall else open_water_body(p, s.resolution)
+        self.body = (wall_body(p, s.resolution, self.yw, form=s.form, lid=lid) if wall
+                     else open_water_body(p, s.resolution, lid=lid))
         self.explicit = wall and s.form == "explicit"
         self.rad_names = [f"Pair_{d}" if self.explicit else d for d in DOF_NAMES]
         self.scale = 0.5 if (wall and not self.explicit) else 1.0
@@ -398,12 +421,12 @@ def free_floating_rao(p: HullParticulars, omega: float, A, B, F, M, C) -> np.nda
 _CONFIGS: dict = {}
 
 
-def _configuration(p: HullParticulars, s: HydroSettings, wall: bool) -> _Configuration:
-    key = (p, s, wall)
+def _configuration(p: HullParticulars, s: HydroSettings, wall: bool, lid: bool = True) -> _Configuration:
+    key = (p, s, wall, lid)
     if key not in _CONFIGS:
-        if len(_CONFIGS) >= 4:  # one database's two configurations, and the next one's
+        if len(_CONFIGS) >= 8:  # one database's configurations (with and without lid), and the next one's
             _CONFIGS.pop(next(iter(_CONFIGS)))
-        _CONFIGS[key] = _Configuration(p, s, wall)
+        _CONFIGS[key] = _Configuration(p, s, wall, lid)
     return _CONFIGS[key]
 
 
@@ -411,7 +434,7 @@ def _run_task(task) -> dict:
     """One BEM frequency (``omega = inf``: A_inf) of one configuration; the task function of
     :func:`calmberth.hydrodynamics.parallel.run_tasks`."""
     p, s, wall, omega, reference = task
-    cfg = _configuration(p, s, wall)
+    cfg = _configuration(p, s, wall, s.lid_at(p, omega))
     return cfg.solve_infinite() if np.isinf(omega) else cfg.solve_frequency(omega, reference=reference)
 
 
@@ -876,7 +899,10 @@ def compute_database(p: HullParticulars, settings: HydroSettings, solver=None, *
             "bem_n_jobs": n_jobs,
             "reference_point": "midship, waterline, centre plane (x fwd, y to quay, z up)",
             "time_convention": "Re[x exp(-i omega t)], per unit wave amplitude at the ship origin",
-            "irregular_frequencies": "removed with an interior lid on z = 0",
+            "irregular_frequencies": "removed with an interior lid on z = 0" + (
+                "" if settings.lid_from_irregular_ratio is None else
+                f" from {settings.lid_from_irregular_ratio} x the first irregular frequency "
+                f"({first_irregular_frequency_rad_s(p):.4f} rad/s) upwards; the hull alone below"),
             "compute_time_s": time.perf_counter() - t0,
         },
     )
