@@ -124,6 +124,21 @@ def test_the_child_process_keeps_its_memory_bound():
     assert len(run_isolated(bytearray, 2**20, memory_mb=512, timeout_s=30)) == 2**20  # room for a small file
 
 
+@pytest.mark.parametrize("memory_mb", [64, 128])
+def test_an_xml_reader_refused_memory_is_a_memory_limit_not_a_parse_error(memory_mb):
+    """The .xlsx readers parse XML with expat, which reports an allocation refused by the bound as
+    ParseError "out of memory" (code 1), not MemoryError; it surfaced as a 500 in CI (the upload
+    test's 64 MiB case) when the limit struck inside the XML parser."""
+    import xml.etree.ElementTree as ET
+
+    doc = "<a>" + "<b x='1'>text</b>" * 400_000 + "</a>"  # about 7 MB of text, a large tree
+    with pytest.raises(IsolationLimit) as e:
+        run_isolated(ET.fromstring, doc, memory_mb=memory_mb, timeout_s=30)
+    assert e.value.kind == "memory"
+    with pytest.raises(ET.ParseError):  # a malformed document is still its own error
+        run_isolated(ET.fromstring, "<a><b></a>", memory_mb=512, timeout_s=30)
+
+
 def test_the_child_process_keeps_its_time_bound():
     t = time.monotonic()
     with pytest.raises(IsolationLimit) as e:

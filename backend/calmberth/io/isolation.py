@@ -15,10 +15,15 @@ from __future__ import annotations
 import multiprocessing
 import resource
 import zlib
+from xml.parsers import expat
 from collections.abc import Callable
 from typing import Any, Literal, TypeVar
 
 T = TypeVar("T")
+
+#: expat's code for an allocation it was refused (the XML readers of .xlsx files raise it as
+#: ``xml.etree.ElementTree.ParseError`` or ``ExpatError`` "out of memory", not as MemoryError).
+_EXPAT_NO_MEMORY = expat.errors.codes[expat.errors.XML_ERROR_NO_MEMORY]
 
 _ctx = multiprocessing.get_context("forkserver")
 # The server imports the readers once, so a child starts with them (~30 ms).  multiprocessing also
@@ -51,6 +56,10 @@ def _child(conn: Any, fn: Callable[..., Any], args: tuple[Any, ...], kwargs: dic
             conn.send(("memory", None))
         else:
             conn.send(("raised", e))
+    except SyntaxError as e:  # ElementTree's ParseError (and ExpatError below) carry expat's code
+        conn.send(("memory", None) if getattr(e, "code", None) == _EXPAT_NO_MEMORY else ("raised", e))
+    except expat.ExpatError as e:
+        conn.send(("memory", None) if e.code == _EXPAT_NO_MEMORY else ("raised", e))
     except Exception as e:  # noqa: BLE001 - handed to the caller, who decides
         try:
             conn.send(("raised", e))
