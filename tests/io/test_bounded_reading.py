@@ -139,6 +139,14 @@ def test_an_xml_reader_refused_memory_is_a_memory_limit_not_a_parse_error(memory
         run_isolated(ET.fromstring, "<a><b></a>", memory_mb=512, timeout_s=30)
 
 
+def test_an_address_space_refused_to_mmap_is_a_memory_limit():
+    import mmap
+
+    with pytest.raises(IsolationLimit) as e:  # OSError ENOMEM, not MemoryError
+        run_isolated(mmap.mmap, -1, 2 * 2**30, memory_mb=512, timeout_s=30)
+    assert e.value.kind == "memory"
+
+
 def test_the_child_process_keeps_its_time_bound():
     t = time.monotonic()
     with pytest.raises(IsolationLimit) as e:

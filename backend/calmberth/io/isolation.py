@@ -12,6 +12,7 @@ Depends on: the standard library; :mod:`calmberth.io.exchange` is preloaded in t
 
 from __future__ import annotations
 
+import errno
 import multiprocessing
 import resource
 import zlib
@@ -56,10 +57,12 @@ def _child(conn: Any, fn: Callable[..., Any], args: tuple[Any, ...], kwargs: dic
             conn.send(("memory", None))
         else:
             conn.send(("raised", e))
-    except SyntaxError as e:  # ElementTree's ParseError (and ExpatError below) carry expat's code
+    except SyntaxError as e:  # ElementTree's ParseError carries expat's error code
         conn.send(("memory", None) if getattr(e, "code", None) == _EXPAT_NO_MEMORY else ("raised", e))
     except expat.ExpatError as e:
         conn.send(("memory", None) if e.code == _EXPAT_NO_MEMORY else ("raised", e))
+    except OSError as e:  # ENOMEM: an mmap or a thread the limit refused
+        conn.send(("memory", None) if e.errno == errno.ENOMEM else ("raised", e))
     except Exception as e:  # noqa: BLE001 - handed to the caller, who decides
         try:
             conn.send(("raised", e))
