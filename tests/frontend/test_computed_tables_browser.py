@@ -234,13 +234,14 @@ def test_a_real_quick_computation(page, api, shot):  # noqa: ANN001
     while time.time() - t0 < 600:
         if page.locator("#ct-governing").count() and not page.locator("#job-status [role=progressbar]").count():
             break
-        prog = page.locator("#job-progress")
-        if prog.count():
-            txt = prog.inner_text()
+        # read in one snapshot of the page: the progress line and bar go away when the job ends,
+        # and a locator read after count() would wait 30 s for an element that is gone (a CI flake)
+        txt, now = page.evaluate("""() => [document.querySelector('#job-progress')?.innerText ?? null,
+            document.querySelector('#job-status [role=progressbar]')?.getAttribute('aria-valuenow') ?? null]""")
+        if txt is not None:
             if not seen or seen[-1] != txt:
                 seen.append(txt)
-            bar = page.locator("#job-status [role=progressbar]")
-            done = int((bar.get_attribute("aria-valuenow") if bar.count() else None) or 0)
+            done = int(now or 0)
             # the screenshot: while the first case (the hydrodynamic database) runs, replaced by
             # one with cases done and the time left if the poll catches one (the later cases are quick)
             elapsed = (api.get(f"/jobs/{job['id']}") or {}).get("elapsed_s") or 0 if not shot_taken else 0
