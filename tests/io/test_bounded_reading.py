@@ -139,6 +139,26 @@ def test_an_xml_reader_refused_memory_is_a_memory_limit_not_a_parse_error(memory
         run_isolated(ET.fromstring, "<a><b></a>", memory_mb=512, timeout_s=30)
 
 
+@pytest.mark.parametrize("refusal", ["memory_error", "expat"])
+def test_the_xlsx_reader_passes_a_refused_allocation_on_as_such(refusal, monkeypatch):
+    """Not as "not a readable XLSX workbook (MemoryError)": the isolation turns it into the
+    memory limit's 422 (it reached a client with the wrong message in a CI run)."""
+    import xml.etree.ElementTree as ET
+
+    import openpyxl
+
+    def refuse(*a, **k):  # noqa: ANN002, ANN003
+        if refusal == "memory_error":
+            raise MemoryError
+        e = ET.ParseError("out of memory: line 1, column 0")
+        e.code = 1
+        raise e
+
+    monkeypatch.setattr(openpyxl, "load_workbook", refuse)
+    with pytest.raises(MemoryError if refusal == "memory_error" else ET.ParseError):
+        parse_table(dense(20, 5), "w.xlsx")
+
+
 def test_an_address_space_refused_to_mmap_is_a_memory_limit():
     import mmap
 

@@ -44,6 +44,8 @@ import openpyxl
 from openpyxl.utils import get_column_letter
 from openpyxl.utils.exceptions import InvalidFileException
 
+from calmberth.io.isolation import refused_allocation
+
 if TYPE_CHECKING:  # for the annotations only: the upload reader's process stays small
     from calmberth.workability.result import StudyResult
 
@@ -242,6 +244,8 @@ def _check_archive(data: bytes, limits: ReadLimits) -> None:
         with zipfile.ZipFile(io.BytesIO(data)) as z:
             total = sum(i.file_size for i in z.infolist())
     except (zipfile.BadZipFile, OSError, ValueError) as e:
+        if refused_allocation(e):
+            raise  # the memory bound, not a bad file (calmberth.io.isolation)
         raise TableReadError(f"not a readable XLSX workbook ({e.__class__.__name__})") from None
     if total > limits.max_uncompressed_bytes:
         raise ExtentError(f"the workbook expands to {total / 2**20:.0f} MiB, more than the "
@@ -286,9 +290,9 @@ def read_cells(data: bytes, filename: str | None = None, *, limits: ReadLimits =
     _check_archive(data, limits)
     try:
         wb = openpyxl.load_workbook(io.BytesIO(data), read_only=True, data_only=False)
-    except (InvalidFileException, KeyError, OSError, ValueError, zipfile.BadZipFile) as e:
-        raise TableReadError(f"not a readable XLSX workbook ({e.__class__.__name__})") from None
     except Exception as e:  # a broken part openpyxl trips over  # noqa: BLE001
+        if refused_allocation(e):
+            raise  # the memory bound, not a bad file (calmberth.io.isolation)
         raise TableReadError(f"not a readable XLSX workbook ({e.__class__.__name__})") from None
     try:
         names = list(wb.sheetnames)

@@ -42,6 +42,21 @@ class IsolationLimit(Exception):
         self.limit = limit
 
 
+def refused_allocation(e: BaseException) -> bool:
+    """Whether ``e`` is an allocation the memory bound refused, however the library reports it:
+    MemoryError, zlib's Z_MEM_ERROR (-4), expat's "out of memory" (ParseError or ExpatError,
+    code 1: the XML readers of .xlsx files) or an OSError ENOMEM (an mmap, a thread)."""
+    if isinstance(e, MemoryError):
+        return True
+    if isinstance(e, zlib.error):
+        return "Error -4" in str(e)
+    if isinstance(e, (SyntaxError, expat.ExpatError)):
+        return getattr(e, "code", None) == _EXPAT_NO_MEMORY
+    if isinstance(e, OSError):
+        return e.errno == errno.ENOMEM
+    return False
+
+
 def _child(conn: Any, fn: Callable[..., Any], args: tuple[Any, ...], kwargs: dict[str, Any],
            memory_bytes: int, cpu_s: int) -> None:
     """In the child: limit it, run ``fn``, send back ("ok", result) or ("raised", exception)."""
@@ -49,21 +64,10 @@ def _child(conn: Any, fn: Callable[..., Any], args: tuple[Any, ...], kwargs: dic
         resource.setrlimit(resource.RLIMIT_AS, (memory_bytes, memory_bytes))
         resource.setrlimit(resource.RLIMIT_CPU, (cpu_s, cpu_s + 1))
         conn.send(("ok", fn(*args, **kwargs)))
-    except MemoryError:
-        conn.send(("memory", None))
-    except zlib.error as e:
-        # zlib reports an allocation refused by the limit as Z_MEM_ERROR (-4), not MemoryError
-        if "Error -4" in str(e):
-            conn.send(("memory", None))
-        else:
-            conn.send(("raised", e))
-    except SyntaxError as e:  # ElementTree's ParseError carries expat's error code
-        conn.send(("memory", None) if getattr(e, "code", None) == _EXPAT_NO_MEMORY else ("raised", e))
-    except expat.ExpatError as e:
-        conn.send(("memory", None) if e.code == _EXPAT_NO_MEMORY else ("raised", e))
-    except OSError as e:  # ENOMEM: an mmap or a thread the limit refused
-        conn.send(("memory", None) if e.errno == errno.ENOMEM else ("raised", e))
     except Exception as e:  # noqa: BLE001 - handed to the caller, who decides
+        if refused_allocation(e):
+            conn.send(("memory", None))
+            return
         try:
             conn.send(("raised", e))
         except Exception:  # noqa: BLE001 - an exception that does not pickle
