@@ -40,34 +40,12 @@ import numpy as np
 import threadpoolctl
 
 from calmberth.geometry import PRODUCTION_RESOLUTION, catalogue_hull, first_irregular_frequency_rad_s
-from calmberth.hydrodynamics import berth_settings, bodies
+from calmberth.hydrodynamics import berth_settings
 from calmberth.hydrodynamics import database as db
 
 DEFAULT_HULLS = ["general_cargo_10000", "tanker_1000"]
 #: the option's ratio measured (within 1 % up to about 0.32-0.41 omega_irr, see lid_below_irregular)
 RATIO = 0.3
-
-
-class _NoLid:
-    """Bodies built without the interior lid while active (the hull meshes unchanged)."""
-
-    def __enter__(self):
-        self.lid, self.union = bodies.lid_mesh, bodies.wall_union_meshes
-        lid, union = self.lid, self.union
-
-        def hull_only_union(p, resolution, wall_distance_m):
-            bodies.lid_mesh = lid  # the union builds hull and lid together; keep the hull
-            try:
-                return union(p, resolution, wall_distance_m)[0], None
-            finally:
-                bodies.lid_mesh = lambda *a, **k: None
-
-        bodies.lid_mesh = lambda *a, **k: None
-        bodies.wall_union_meshes = hull_only_union
-        return self
-
-    def __exit__(self, *exc):
-        bodies.lid_mesh, bodies.wall_union_meshes = self.lid, self.union
 
 
 def _errors(with_lid: list, without: list) -> dict:
@@ -97,18 +75,11 @@ def lid_below_irregular(label: str) -> dict:
         name = "quay_wall" if wall else "open_water"
         res, cpu, faces = {}, {}, {}
         for lid in (True, False):
-            ctx = _NoLid() if not lid else None
-            if ctx:
-                ctx.__enter__()
-            try:
-                cfg = db._Configuration(p, s, wall)
-                t = time.process_time()
-                res[lid] = [cfg.solve_frequency(w) for w in omegas]
-                cpu[lid] = (time.process_time() - t) / len(omegas)
-                faces[lid] = int(cfg.geometry.merged.nb_faces)
-            finally:
-                if ctx:
-                    ctx.__exit__()
+            cfg = db._Configuration(p, s, wall, lid)
+            t = time.process_time()
+            res[lid] = [cfg.solve_frequency(w) for w in omegas]
+            cpu[lid] = (time.process_time() - t) / len(omegas)
+            faces[lid] = int(cfg.geometry.merged.nb_faces)
         err = _errors(res[True], res[False])
         within = [all(err[k][i] <= 0.01 for k in err) for i in range(len(omegas))]
         first_miss = next((i for i, ok in enumerate(within) if not ok), len(omegas))

@@ -285,7 +285,7 @@ class _Configuration:
     def __init__(self, p: HullParticulars, s: HydroSettings, wall: bool, lid: bool = True):
         if s.drift and s.drift_model not in DRIFT_MODELS:
             raise ValueError(f"unknown drift_model {s.drift_model!r}")
-        self.p, self.s, self.wall, self.lid = p, s, wall, lid
+        self.p, self.s, self.wall = p, s, wall
         self.yw = s.wall_distance_m if wall else 0.0
         self.body = (wall_body(p, s.resolution, self.yw, form=s.form, lid=lid) if wall
                      else open_water_body(p, s.resolution, lid=lid))
