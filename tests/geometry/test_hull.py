@@ -82,3 +82,41 @@ def test_hull_is_fore_aft_and_port_starboard_symmetric(label, ship):
     key = {tuple(np.round(r, 6)) for r in v}
     for sx, sy in ((-1, 1), (1, -1), (-1, -1)):
         assert {tuple(np.round(r * (sx, sy, 1), 6)) for r in v} == key
+
+
+
+@pytest.mark.parametrize("step,nb", [(1, 3), (2, 3), (2, 2), (3, 1)])
+def test_lid_on_every_kth_hull_station_lies_inside_the_waterline(step, nb):
+    import dataclasses
+
+    import numpy as np
+
+    from calmberth.geometry import mesh_hydrostatics
+    from calmberth.geometry.hull import waterline_half_breadth
+
+    p = HullParticulars.from_catalogue(catalogue_hull("car_carrier_10000"))
+    res = dataclasses.replace(PRODUCTION_RESOLUTION, lid_station_step=step, n_lid_breadth=nb)
+    hull, lid = hull_mesh(p, res), lid_mesh(p, res)
+    stations = np.unique(np.round(hull.vertices[np.abs(hull.vertices[:, 2]) < 1e-9, 0], 9))
+    lid_x = np.unique(np.round(lid.vertices[:, 0], 9))
+    # the lid's stations are every k-th hull station of each half, stem and midship included
+    half = stations[stations <= 0]
+    assert set(lid_x[lid_x <= 0]) == set(half[::step]) | {half[-1]}
+    assert set(lid_x) <= set(stations)
+    n_half = PRODUCTION_RESOLUTION.n_length // 2
+    assert lid.nb_faces == 4 * nb * len(range(0, n_half, step))
+    # inside the hull: no lid vertex beyond the waterline's half breadth at its station
+    bw = waterline_half_breadth(-np.abs(lid.vertices[:, 0]), p, hull_form(p))
+    assert (np.abs(lid.vertices[:, 1]) <= bw + 1e-9).all()
+    # and it covers the waterplane: its corners lie on hull waterline vertices, so only the
+    # chords over the skipped stations of the ends are left open (0.1 % of the area at k = 1
+    # from the 1e-3 shrink; under 2 % at k = 3)
+    ratio = lid.faces_areas.sum() / mesh_hydrostatics(hull)["waterplane_area_m2"]
+    assert 0.98 < ratio <= 1.0, ratio
+
+
+def test_lid_station_step_below_one_is_refused():
+    from calmberth.geometry.hull import lid_quarter_vertices_faces
+
+    with pytest.raises(ValueError, match="station_step"):
+        lid_quarter_vertices_faces(HullParticulars.from_catalogue(catalogue_hull("tanker_1000")), 36, 3, 0)

@@ -55,3 +55,16 @@ def test_database_written_before_the_coordinate_rename_reads_with_wave_direction
     assert ds["wave_direction_deg"].attrs["units"] == "deg"
     xr.testing.assert_identical(ds["excitation_force_re"].rename(wave_direction_deg="wave_direction"),
                                 raw["excitation_force_re"])
+
+
+def test_lid_station_step_enters_the_key_only_away_from_its_default():
+    # the lid on every hull station is how every stored database was computed: the field is
+    # left out of the key there (inside the nested mesh resolution), and a coarser lid is a new key
+    p, hs = table_hydro_inputs(catalogue_request("general_cargo", 10000, solver=SolverSettings()))
+    assert hs.resolution.lid_station_step == 1
+    every = dataclasses.replace(hs, resolution=dataclasses.replace(hs.resolution, lid_station_step=1))
+    coarse = dataclasses.replace(hs, resolution=dataclasses.replace(hs.resolution, lid_station_step=2))
+    assert "lid_station_step" not in hydro_cache._as_keyed(hs)["resolution"]
+    assert hydro_cache._as_keyed(coarse)["resolution"]["lid_station_step"] == 2
+    assert hydro_cache.cache_key(p, every) == hydro_cache.cache_key(p, hs)
+    assert hydro_cache.cache_key(p, coarse) != hydro_cache.cache_key(p, hs)

@@ -261,14 +261,22 @@ def hull_quarter_vertices_faces(particulars: HullParticulars, n_length: int, n_g
     return vertices, np.asarray(faces)
 
 
-def lid_quarter_vertices_faces(particulars: HullParticulars, n_length: int, n_lid_breadth: int = 3):
-    """Vertices and faces of the quarter lid on z = 0 matching the hull waterline stations.
+def lid_quarter_vertices_faces(particulars: HullParticulars, n_length: int, n_lid_breadth: int = 3,
+                               station_step: int = 1):
+    """Vertices and faces of the quarter lid on z = 0 on the hull's waterline stations.
 
     The lid closes the interior free surface; it removes irregular frequencies [2]_.
+    ``station_step``: the lid takes every k-th hull station (stem and midship always), so its
+    corners lie on hull waterline vertices and, the waterline being convex, its edges inside
+    the hull.
     """
+    if station_step < 1:
+        raise ValueError(f"station_step must be >= 1, got {station_step!r}")
     form = hull_form(particulars)
     half_l = particulars.L_pp_m / 2.0
     xs = _stations(half_l, form.parallel_body_fraction * half_l, max(2, n_length // 2))
+    keep = sorted(set(range(0, len(xs), station_step)) | {len(xs) - 1})
+    xs = xs[keep]
     bw = waterline_half_breadth(xs, particulars, form)
     s = np.linspace(0.0, 1.0, n_lid_breadth + 1)
     X = np.repeat(xs[:, None], len(s), axis=1)
@@ -296,11 +304,14 @@ class MeshResolution:
         Panels around the half girth [-].
     n_lid_breadth : int
         Lid panels across the half breadth [-].
+    lid_station_step : int
+        The lid's stations are every k-th station of the hull [-] (1: all of them).
     """
 
     n_length: int = 40
     n_girth: int = 8
     n_lid_breadth: int = 3
+    lid_station_step: int = 1
 
     @property
     def hull_panels(self) -> int:
@@ -364,7 +375,8 @@ def lid_mesh(particulars: HullParticulars, resolution: MeshResolution = PRODUCTI
     """
     import capytaine as cpt
 
-    v, f = lid_quarter_vertices_faces(particulars, resolution.n_length, resolution.n_lid_breadth)
+    v, f = lid_quarter_vertices_faces(particulars, resolution.n_length, resolution.n_lid_breadth,
+                                      resolution.lid_station_step)
     quarter = cpt.Mesh(vertices=v, faces=f, auto_check=False)
     half = cpt.ReflectionSymmetricMesh(half=quarter, plane="yOz")
     full = cpt.ReflectionSymmetricMesh(half=half, plane="xOz")

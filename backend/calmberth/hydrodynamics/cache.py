@@ -87,8 +87,16 @@ KEY_VALUES = {"drift_model": ("drift_method", {"open_water_superposition": "far_
 
 
 #: Fields added after databases were stored, with the value that means "as before": left out of
-#: the key at that value, so that the databases stored before them keep their keys.
-KEY_OMITTED_AT = {"lid_from_irregular_ratio": None}
+#: the key at that value (also inside the settings' mesh resolution), so that the databases
+#: stored before them keep their keys.
+KEY_OMITTED_AT = {"lid_from_irregular_ratio": None, "lid_station_step": 1}
+
+
+def _omit_defaults(v):
+    if isinstance(v, dict):
+        return {k: _omit_defaults(x) for k, x in v.items()
+                if not (k in KEY_OMITTED_AT and x == KEY_OMITTED_AT[k])}
+    return v
 
 
 def _as_keyed(obj) -> dict:
@@ -97,6 +105,7 @@ def _as_keyed(obj) -> dict:
     for k, v in dataclasses.asdict(obj).items():
         if k in KEY_OMITTED_AT and v == KEY_OMITTED_AT[k]:
             continue
+        v = _omit_defaults(v)
         if k in KEY_VALUES:
             k, values = KEY_VALUES[k]
             v = values.get(v, v)
