@@ -30,7 +30,6 @@ import dataclasses
 import json
 import os
 import platform
-import resource
 import sys
 import time
 from pathlib import Path
@@ -41,22 +40,12 @@ from calmberth.geometry import PRODUCTION_RESOLUTION, catalogue_hull, first_irre
 from calmberth.hydrodynamics import berth_settings, compare_databases, compute_database
 from calmberth.hydrodynamics.database import complex_var
 
+sys.path.insert(0, str(Path(__file__).parent))
+from bench_hydrodynamics import _timed
+
 DEFAULT_HULLS = ["general_cargo_10000", "tanker_1000", "car_carrier_10000", "tanker_200000"]
 #: (lid_station_step, n_lid_breadth); the reference is (1, 3)
 VARIANTS = [(1, 4), (2, 3), (1, 2), (2, 2), (3, 2), (2, 1)]
-
-
-def _cpu() -> float:
-    me, kids = resource.getrusage(resource.RUSAGE_SELF), resource.getrusage(resource.RUSAGE_CHILDREN)
-    return me.ru_utime + me.ru_stime + kids.ru_utime + kids.ru_stime
-
-
-def _timed(fn):
-    load, t, c = os.getloadavg(), time.perf_counter(), _cpu()
-    out = fn()
-    return out, {"wall_s": round(time.perf_counter() - t, 1), "cpu_s": round(_cpu() - c, 1),
-                 "load_average_before": [round(x, 2) for x in load],
-                 "load_average_after": [round(x, 2) for x in os.getloadavg()]}
 
 
 def per_frequency(new, ref) -> dict:
@@ -91,7 +80,7 @@ def bench(label: str, n_jobs: int, variants) -> dict:
     for step, nb in variants:
         res = dataclasses.replace(PRODUCTION_RESOLUTION, lid_station_step=step, n_lid_breadth=nb)
         sv = dataclasses.replace(s, resolution=res)
-        new, timing = _timed(lambda: compute_database(p, sv, n_jobs=n_jobs))
+        new, timing = _timed(lambda sv=sv: compute_database(p, sv, n_jobs=n_jobs))
         diff = compare_databases(new, ref)
         row["variants"].append({
             "lid_station_step": step, "n_lid_breadth": nb,
