@@ -41,7 +41,7 @@ from calmberth.hydrodynamics import berth_settings, compare_databases, compute_d
 from calmberth.hydrodynamics.database import complex_var
 
 sys.path.insert(0, str(Path(__file__).parent))
-from bench_hydrodynamics import _timed
+from bench_hydrodynamics import _timed  # noqa: E402  (wall, CPU and load average of one call)
 
 DEFAULT_HULLS = ["general_cargo_10000", "tanker_1000", "car_carrier_10000", "tanker_200000"]
 #: (lid_station_step, n_lid_breadth); the reference is (1, 3)
