@@ -1,7 +1,7 @@
 """Dask benchmark: one table in this process and on local Dask clusters, side by side, and the
 measured task times replayed for 8, 40 and 200 workers.
 
-    PYTHONPATH=backend .venv/bin/python benchmarks/bench_dask.py [--rounds 3]    (~5 min)
+    PYTHONPATH=backend .venv/bin/python benchmarks/bench_dask.py [--rounds 9]    (~4 min)
 
 Writes benchmarks/results/dask.json.
 
@@ -19,7 +19,10 @@ recorded beside every figure: the machine is shared.
   polling) -- the target is <= 10 %; ``tasks.overhead_share_1_worker`` -- the same from the
   1-worker cluster's own task stream (its wall time not spent in a task), which the machine's
   load does not blur;
-* ``efficiency_2_workers`` -- in-process time / (2 x cluster time).
+* ``efficiency_2_workers`` -- in-process time / (2 x cluster time);
+* ``median_cpu_s``, ``cpu_overhead_*`` -- the same runs in CPU time: this process (the client and
+  the LocalCluster's scheduler, which runs in it) plus the cluster's worker processes, against
+  this process alone running the same tasks.
 
 Simulated scale-out: the measured task times (the model task from a cached database and the
 batch tasks' time per case) replayed by list scheduling -- every table's tasks submitted at
@@ -42,6 +45,7 @@ import subprocess
 import time
 from pathlib import Path
 
+import psutil
 from distributed import Client, LocalCluster, get_task_stream
 
 from calmberth.allowable.request import SolverSettings, catalogue_request
@@ -76,6 +80,13 @@ def uptime() -> str:
         return subprocess.run(["uptime"], capture_output=True, text=True, timeout=5).stdout.strip()
     except Exception:  # noqa: BLE001
         return ""
+
+
+def cpu_s(pids: list[int]) -> float:
+    """CPU time [s] (user + system) of this process and of the processes ``pids``: unlike the
+    wall time it leaves out what the shared host takes from the virtual cores (steal time)."""
+    own = time.process_time()
+    return own + sum(sum(psutil.Process(p).cpu_times()[:2]) for p in pids)
 
 
 def compute_times(stream: list[dict]) -> list[dict]:
@@ -158,6 +169,9 @@ def main() -> None:
         cl = LocalCluster(n_workers=n, threads_per_worker=1, processes=True, dashboard_address=":0", silence_logs=40)
         clusters[n] = (cl, Client(cl, set_as_default=False))
     report["cluster_start_s"] = round(time.perf_counter() - t0, 2)
+    # the worker processes of each cluster: their CPU time counts with this process's (the
+    # scheduler, the client) towards a cluster run's cost
+    worker_pids = {n: list(c.run(os.getpid).values()) for n, (_, c) in clusters.items()}
     sweeps = {n: DaskSweep(c, cases_per_task=per_task) for n, (_, c) in clusters.items()}
     ref = compute_table(req)
     same_tasks = InProcessSameTasks(per_task)
@@ -172,6 +186,8 @@ def main() -> None:
         row: dict = {}
         for what in ("in_process", "in_process_same_tasks", "dask_2", "dask_1"):
             before = load()
+            pids = worker_pids[int(what[-1])] if what.startswith("dask") else []
+            c0 = cpu_s(pids)
             t0 = time.perf_counter()
             if what == "in_process":
                 compute_table(req)
@@ -182,7 +198,8 @@ def main() -> None:
                 with get_task_stream(clusters[n][1]) as ts:
                     compute_table(req, executor=sweeps[n])
                 streams[n].append(compute_times(ts.data))
-            row[what] = {"wall_s": round(time.perf_counter() - t0, 3), "load_before": before, "load_after": load()}
+            row[what] = {"wall_s": round(time.perf_counter() - t0, 3), "cpu_s": round(cpu_s(pids) - c0, 3),
+                         "load_before": before, "load_after": load()}
         rounds.append(row)
         print(json.dumps(row), flush=True)
     report["rounds"] = rounds
@@ -201,6 +218,19 @@ def main() -> None:
     # same tasks one after another (the rest of overhead_1_worker is the smaller batches)
     report["overhead_1_worker_same_tasks"] = round(t_d1 / t_same - 1, 3)
     report["cost_of_task_batching_in_process"] = round(t_same / t_in - 1, 3)
+    # The same in CPU time (this process -- client and scheduler -- plus the cluster's workers):
+    # what Dask costs in work done, which the host's steal time does not blur as it does the wall
+    # times above.
+    def med_cpu(what):
+        return statistics.median(r[what]["cpu_s"] for r in rounds)
+
+    report["median_cpu_s"] = {"in_process": med_cpu("in_process"), "in_process_same_tasks": med_cpu("in_process_same_tasks"),
+                              "dask_2_workers": med_cpu("dask_2"), "dask_1_worker": med_cpu("dask_1")}
+    report["cpu_overhead_1_worker_same_tasks"] = round(med_cpu("dask_1") / med_cpu("in_process_same_tasks") - 1, 3)
+    report["cpu_overhead_2_workers_same_tasks"] = round(med_cpu("dask_2") / med_cpu("in_process_same_tasks") - 1, 3)
+    report["cpu_overhead_note"] = ("CPU time of this process (client, and the LocalCluster's scheduler, which runs in it) "
+                                   "plus the cluster's worker processes, against this process alone running the same "
+                                   "tasks; median of the rounds")
 
     # task times (the 1-worker cluster: no competition between the workers for the 2 cores)
     model_s, per_case = [], []
@@ -283,7 +313,8 @@ def main() -> None:
     Path(args.out).write_text(json.dumps(report, indent=1) + "\n", encoding="utf-8")
     print(json.dumps({k: report[k] for k in ("median_wall_s", "ratio_in_process_over_dask_2", "overhead_1_worker",
                                               "overhead_1_worker_same_tasks", "cost_of_task_batching_in_process",
-                                              "efficiency_2_workers")}, indent=1))
+                                              "efficiency_2_workers", "median_cpu_s", "cpu_overhead_1_worker_same_tasks",
+                                              "cpu_overhead_2_workers_same_tasks")}, indent=1))
     print(json.dumps(sim, indent=1))
 
 
