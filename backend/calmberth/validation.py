@@ -66,33 +66,73 @@ def compare(table: ComputedTable, case_type: str, size: float, errata: Errata = 
     }
 
 
+def _pairs_not_rising(t: np.ndarray, axis: int) -> list[int]:
+    """[holds, pairs] of neighbours along ``axis`` whose height does not rise (ties hold); a pair
+    with a missing cell (nan: a cell the note did not compute) is not counted."""
+    d = np.diff(t, axis=axis)
+    known = ~np.isnan(d)
+    return [int((d[known] <= 1e-9).sum()), int(known.sum())]
+
+
 def trends(table: ComputedTable) -> dict[str, list[int]]:
     """The note's trends in one table, as [holds, pairs]: the allowable height does not rise
     with period, nor towards 60 deg (ties count as holding; both are capped)."""
-    t = np.array(table.table_m)
-    per = (np.diff(t, axis=1) <= 1e-9)
-    ang = (np.diff(t, axis=0) <= 1e-9)
-    return {"falls_with_period": [int(per.sum()), int(per.size)], "falls_towards_60deg": [int(ang.sum()), int(ang.size)]}
+    t = np.array(table.table_m, dtype=float)
+    return {"falls_with_period": _pairs_not_rising(t, 1), "falls_towards_60deg": _pairs_not_rising(t, 0)}
 
 
-def size_trend(tables: dict[tuple[str, float], ComputedTable]) -> dict[str, list[int]]:
-    """Rises with size: pairs of consecutive sizes of a type whose uncapped governing height
-    (mean over cells, capped at the smaller ship's limit so the cap does not decide) does not fall."""
+def _size_pairs(by_type: dict[str, list[tuple[float, float, np.ndarray]]]) -> dict[str, list[int]]:
+    """Per type [holds, pairs] of consecutive sizes whose mean height -- each cell capped at the
+    smaller ship's standard limit, so the cap does not decide, nan cells left out -- does not fall.
+    by_type: type -> [(size, standard limit [m], heights [m] (nan: missing))]."""
     out: dict[str, list[int]] = {}
-    by_type: dict[str, list[tuple[float, ComputedTable]]] = {}
-    for (t, s), tab in tables.items():
-        by_type.setdefault(t, []).append((s, tab))
     for t, lst in by_type.items():
-        lst.sort()
+        lst = sorted(lst, key=lambda x: x[0])
         holds = pairs = 0
-        for (s0, a), (s1, b) in zip(lst, lst[1:]):
-            cap = min(a.standard_limit_m, b.standard_limit_m)
-            ga = np.mean([min(v if v is not None else cap, cap) for row in a.governing_m for v in row])
-            gb = np.mean([min(v if v is not None else cap, cap) for row in b.governing_m for v in row])
+        for (_, lim_a, a), (_, lim_b, b) in zip(lst, lst[1:]):
+            cap = min(lim_a, lim_b)
+            ga, gb = np.nanmean(np.minimum(a, cap)), np.nanmean(np.minimum(b, cap))
             pairs += 1
             holds += int(gb >= ga - 1e-9)
         out[t] = [holds, pairs]
     return out
+
+
+def size_trend(tables: dict[tuple[str, float], ComputedTable]) -> dict[str, list[int]]:
+    """Rises with size: pairs of consecutive sizes of a type whose uncapped governing height
+    (mean over cells, capped at the smaller ship's limit so the cap does not decide; a cell no
+    criterion bounds counts at the cap) does not fall."""
+    by_type: dict[str, list[tuple[float, float, np.ndarray]]] = {}
+    for (t, s), tab in tables.items():
+        g = np.array([[np.inf if v is None else v for v in row] for row in tab.governing_m], dtype=float)
+        by_type.setdefault(t, []).append((s, tab.standard_limit_m, g))
+    return _size_pairs(by_type)
+
+
+def published_trends(cases: Iterable[tuple[str, float]], errata: Errata = DEFAULT_ERRATA) -> dict[str, Any]:
+    """The same three trends counted the same way on the note's own Tables 5-11 (errata corrected
+    by default): what the computed tables' counts are to be read against, since the printed
+    tables do not show every trend in every pair either.  The two cells the note did not compute
+    are left out of their pairs and means.  Returns {"trends": {name: [holds, pairs]},
+    "size_trend_by_type": {type: [holds, pairs]}}."""
+    cat = load_catalogue()
+    tr = {"falls_with_period": [0, 0], "falls_towards_60deg": [0, 0]}
+    by_type: dict[str, list[tuple[float, float, np.ndarray]]] = {}
+    for t, s in cases:
+        pub = cat.published_table(t, s)
+        if errata == "corrected":
+            pub = pub.corrected()
+        h = np.array(pub.heights_m, dtype=float)  # None -> nan
+        # rows by angle, columns by period, ascending, as the computed tables hold them
+        h = h[np.argsort(pub.angles_deg)][:, np.argsort(pub.periods_s)]
+        for k, axis in (("falls_with_period", 1), ("falls_towards_60deg", 0)):
+            hk, nk = _pairs_not_rising(h, axis)
+            tr[k][0] += hk
+            tr[k][1] += nk
+        by_type.setdefault(t, []).append((float(s), cat.case(t, s).ship.standard_limit_m, h))
+    st = _size_pairs(by_type)
+    tr["rises_with_size"] = [sum(v[0] for v in st.values()), sum(v[1] for v in st.values())]
+    return {"trends": tr, "size_trend_by_type": st}
 
 
 def port_a_with_computed(tables: dict[tuple[str, float], ComputedTable]) -> list[dict[str, Any]] | None:
@@ -285,6 +325,8 @@ def _summarise(tables: dict[tuple[str, float], ComputedTable], comparisons: list
         # the cells whose published height lies below the standard limit (a motion decided them)
         "uncapped": agreement(c["difference_m"] for cells in by_type.values() for c in cells if c.get("uncapped")),
         "trends": tr, "size_trend_by_type": st,
+        # the same counts on the note's own tables: the level the computed ones are read against
+        "trends_in_published": published_trends(tables),
         "port_a": port_a_with_computed(tables),
         "cases": comparisons,
         "elapsed_s": elapsed_s,
@@ -335,10 +377,15 @@ def write_report(report: dict[str, Any], out_dir: Path) -> None:
         L.append(f"| {k} | {v['cells']} | {v['within_0_05_m']:.1%} | {v['within_0_10_m']:.1%} | {v['mean_difference_m']:+.3f} "
                  + tail)
     tr = report["trends"]
+    pt = (report.get("trends_in_published") or {}).get("trends", {})
     L += ["", "## The note's trends in the computed tables", "",
-          "| trend | holds | pairs |", "|---|---|---|"]
+          "Beside them the same count on the note's own tables (errata corrected): they do not show "
+          "every trend in every pair either.", "",
+          "| trend | holds | pairs | share | the note's tables: holds | pairs | share |", "|---|---|---|---|---|---|---|"]
     for k, (h, n) in tr.items():
-        L.append(f"| {k.replace('_', ' ')} | {h} | {n} |")
+        ph, pn = pt.get(k, (None, None))
+        note = f"| {ph} | {pn} | {ph / pn:.1%} |" if pn else "| – | – | – |"
+        L.append(f"| {k.replace('_', ' ')} | {h} | {n} | {h / n:.1%} " + note if n else f"| {k.replace('_', ' ')} | {h} | {n} | – " + note)
     if report.get("port_a"):
         L += ["", "## Port A with the computed tables (beside Table 15)", "",
               "| berth | stage | method | Table 15 % | CalmBerth, computed tables % |", "|---|---|---|---|---|"]

@@ -127,9 +127,15 @@ def test_validation_subset(env, tmp_path):
     for trend in ("falls_with_period", "falls_towards_60deg"):
         holds, pairs = report["trends"][trend]
         assert holds >= 0.8 * pairs, f"{trend}: {holds}/{pairs}"
+    # beside them the same counts on the note's tables of the same cases (one size per type here,
+    # so no size pairs)
+    pub = report["trends_in_published"]["trends"]
+    assert pub["rises_with_size"] == [0, 0]
+    assert 0 < pub["falls_with_period"][1] <= report["trends"]["falls_with_period"][1]
     write_report(report, tmp_path)
     text = (tmp_path / "tn779_tables_5_11.md").read_text()
     assert "within ±0.05 m" in text and "general_cargo 10000" in text
+    assert "the note's tables: holds" in text
 
 
 def test_cases_that_share_a_database_go_to_one_worker_largest_grids_first():
