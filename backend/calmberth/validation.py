@@ -382,10 +382,12 @@ def write_report(report: dict[str, Any], out_dir: Path) -> None:
           "Beside them the same count on the note's own tables (errata corrected): they do not show "
           "every trend in every pair either.", "",
           "| trend | holds | pairs | share | the note's tables: holds | pairs | share |", "|---|---|---|---|---|---|---|"]
+    def share(holds: int, pairs: int) -> str:
+        return f"{holds / pairs:.1%}" if pairs else "–"
+
     for k, (h, n) in tr.items():
-        ph, pn = pt.get(k, (None, None))
-        note = f"| {ph} | {pn} | {ph / pn:.1%} |" if pn else "| – | – | – |"
-        L.append(f"| {k.replace('_', ' ')} | {h} | {n} | {h / n:.1%} " + note if n else f"| {k.replace('_', ' ')} | {h} | {n} | – " + note)
+        ph, pn = pt.get(k, ("–", 0))
+        L.append(f"| {k.replace('_', ' ')} | {h} | {n} | {share(h, n)} | {ph} | {pn or '–'} | {share(ph, pn)} |")
     if report.get("port_a"):
         L += ["", "## Port A with the computed tables (beside Table 15)", "",
               "| berth | stage | method | Table 15 % | CalmBerth, computed tables % |", "|---|---|---|---|---|"]
