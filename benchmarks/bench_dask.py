@@ -83,8 +83,8 @@ def uptime() -> str:
 
 
 def cpu_s(pids: list[int]) -> float:
-    """CPU time [s] (user + system) of this process and of the processes ``pids``: unlike the
-    wall time it leaves out what the shared host takes from the virtual cores (steal time)."""
+    """CPU time [s] (user + system) of this process and of the processes ``pids``: the work a run
+    costs, scheduler and client included (it moved with the host's load as the wall time did)."""
     own = time.process_time()
     return own + sum(sum(psutil.Process(p).cpu_times()[:2]) for p in pids)
 
@@ -219,8 +219,7 @@ def main() -> None:
     report["overhead_1_worker_same_tasks"] = round(t_d1 / t_same - 1, 3)
     report["cost_of_task_batching_in_process"] = round(t_same / t_in - 1, 3)
     # The same in CPU time (this process -- client and scheduler -- plus the cluster's workers):
-    # what Dask costs in work done, which the host's steal time does not blur as it does the wall
-    # times above.
+    # what Dask costs in work done, its background CPU included, which the wall times leave out.
     def med_cpu(what):
         return statistics.median(r[what]["cpu_s"] for r in rounds)
 

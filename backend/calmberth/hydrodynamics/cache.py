@@ -93,6 +93,7 @@ KEY_OMITTED_AT = {"lid_from_irregular_ratio": None, "lid_station_step": 1}
 
 
 def _omit_defaults(v):
+    """``v`` with every :data:`KEY_OMITTED_AT` field at its "as before" value left out, at any depth."""
     if isinstance(v, dict):
         return {k: _omit_defaults(x) for k, x in v.items()
                 if not (k in KEY_OMITTED_AT and x == KEY_OMITTED_AT[k])}
@@ -102,10 +103,7 @@ def _omit_defaults(v):
 def _as_keyed(obj) -> dict:
     """The fields of ``obj`` under their stored names and values (see :data:`KEY_NAMES`)."""
     out = {}
-    for k, v in dataclasses.asdict(obj).items():
-        if k in KEY_OMITTED_AT and v == KEY_OMITTED_AT[k]:
-            continue
-        v = _omit_defaults(v)
+    for k, v in _omit_defaults(dataclasses.asdict(obj)).items():
         if k in KEY_VALUES:
             k, values = KEY_VALUES[k]
             v = values.get(v, v)
