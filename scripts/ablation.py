@@ -25,8 +25,10 @@ from pathlib import Path
 ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT / "backend"))
 
+from calmberth.allowable.request import SolverSettings  # noqa: E402
+from calmberth.allowable.table import ComputedTable, refit  # noqa: E402
 from calmberth.catalogue import load_catalogue  # noqa: E402
-from calmberth.validation import all_cases, published_trends  # noqa: E402
+from calmberth.validation import _summarise, all_cases, compare, published_trends, trends  # noqa: E402
 
 #: The settings that undo one change each (the values before issue 12).  The roll-damping fix (a
 #: defect: the assembled model's free decay now gives the catalogue's ratio) has no switch, so it
@@ -45,6 +47,32 @@ CHANGES = {
     "displacement_source": ("printed displacement", "printed"),
     "mooring_layout": ("mooring after OCIMF/PIANC angles", "guidance"),
 }
+
+
+#: The other fit forms of the maxima against H1/3 (the default is ``quadratic_origin``, y = aH +
+#: bH^2).  The fit does not enter the simulation, so these rows refit the stored maxima of the
+#: solver 5 validation (docs/validation/computed_tables.json) -- the tables ``--set fit_form=...``
+#: would give (tests/allowable/test_table.py) -- instead of simulating every record again.
+REFITS = {
+    "fit_linear": ("solver 5, maxima fitted y = a + bH (the note's regression line, with intercept)", "linear"),
+    "fit_proportional": ("solver 5, maxima fitted y = aH (through the origin)", "proportional"),
+}
+
+
+def refit_report(validation_dir: Path, fit_form: str) -> dict:
+    """The validation report of the stored solver 5 tables with their maxima refitted."""
+    old = json.loads((validation_dir / "tn779_tables_5_11.json").read_text(encoding="utf-8"))
+    stored = json.loads((validation_dir / "computed_tables.json").read_text(encoding="utf-8"))
+    tables, comparisons = {}, []
+    for case in old["cases"]:
+        t, size = case["case_type"], float(case["size"])
+        tab = refit(ComputedTable.model_validate(stored[f"{t}_{int(size)}"]), fit_form)
+        comp = compare(tab, t, size)
+        comp["trends"] = trends(tab)
+        tables[(t, size)] = tab
+        comparisons.append(comp)
+    solver = SolverSettings.model_validate({**old["solver"], "fit_form": fit_form})
+    return _summarise(tables, comparisons, solver, 0.0)
 
 
 def configurations() -> dict[str, tuple[str, dict[str, str]]]:
@@ -114,7 +142,10 @@ def write(results: dict[str, tuple[str, dict]], out_md: Path) -> None:
          "standard limit, i.e. a motion, not the cap, decided them. Nothing is fitted per ship; every "
          "row is the same solver with its own switches (`calmberth validate --set KEY=VALUE`). The roll "
          "damping fix (a defect) has no switch: it is in every row except *solver 3*, the run before "
-         "issue 12 (convolution memory, docs/validation/solver3/).", "",
+         "issue 12 (convolution memory, docs/validation/solver3/). The two *fitted* rows are not runs: they "
+         "fit the stored maxima of the solver 5 run by the other forms of the regression against H1/3 "
+         "(`fit_form`; the default is y = aH + bH², docs/decisions.md), which is what `--set fit_form=…` "
+         "gives, since the fit does not enter the simulation.", "",
          "| configuration | all: ±0.05 m | all: ±0.10 m | all: mean [m] | below limit: cells | ±0.05 m | ±0.10 m "
          "| mean [m] | worst type (below limit, ±0.10 m) |",
          "|---|---|---|---|---|---|---|---|---|"]
@@ -164,12 +195,18 @@ def main() -> int:
     old = ROOT / "docs" / "validation" / "solver3" / "tn779_tables_5_11.json"
     if old.exists():
         results["solver3"] = ("solver 3 (before issue 12)", score(json.loads(old.read_text(encoding="utf-8"))))
+    # a row whose run is not on this machine keeps the scores of its run (ablation.json)
+    kept_file = ROOT / "docs" / "validation" / "ablation.json"
+    kept = json.loads(kept_file.read_text(encoding="utf-8")) if kept_file.exists() else {}
     for name, (label, _) in confs.items():
         f = ROOT / "var" / "ablation" / name / "tn779_tables_5_11.json"
-        if f.exists():
-            rep = json.loads(f.read_text(encoding="utf-8"))
-            if rep.get("n_cases") == 40:
-                results[name] = (label, score(rep))
+        rep = json.loads(f.read_text(encoding="utf-8")) if f.exists() else None
+        if rep is not None and rep.get("n_cases") == 40:
+            results[name] = (label, score(rep))
+        elif name in kept:
+            results[name] = (label, {k: v for k, v in kept[name].items() if k != "label"})
+    for name, (label, form) in REFITS.items():
+        results[name] = (label, score(refit_report(ROOT / "docs" / "validation", form)))
     write(results, ROOT / "docs" / "validation" / "ablation.md")
     print(f"wrote docs/validation/ablation.md ({len(results)} configurations)", file=sys.stderr)
     return 0

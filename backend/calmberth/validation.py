@@ -280,6 +280,32 @@ def agreement(differences_m: Iterable[float]) -> dict[str, Any]:
             "within_0_10_m": float(np.mean(np.abs(d) <= 0.10 + 1e-9)), "mean_difference_m": float(d.mean())}
 
 
+def uncapped_breakdown(comparisons: Iterable[dict[str, Any]]) -> dict[str, Any]:
+    """Agreement of the cells below the standard limit by what decided them in the computed table
+    (its governing component: a motion or the fender deflection; the note does not say which
+    governed its own cells), by period, and by ship type x governing component: where the
+    computed tables can be read against the note and where they part from it.
+
+    Returns {"by_governing": {component: agreement}, "by_period_s": {period: agreement},
+    "by_type_and_governing": {type: {component: agreement}}}, each agreement as
+    :func:`agreement` gives it; a cell no criterion bounded counts under ``"none"``.
+    """
+    by_g: dict[str, list[float]] = {}
+    by_p: dict[float, list[float]] = {}
+    by_tg: dict[str, dict[str, list[float]]] = {}
+    for comp in comparisons:
+        for c in comp["cells"]:
+            if not c.get("uncapped"):
+                continue
+            g = c.get("governing") or "none"
+            by_g.setdefault(g, []).append(c["difference_m"])
+            by_p.setdefault(float(c["period_s"]), []).append(c["difference_m"])
+            by_tg.setdefault(comp["case_type"], {}).setdefault(g, []).append(c["difference_m"])
+    return {"by_governing": {g: agreement(v) for g, v in sorted(by_g.items())},
+            "by_period_s": {f"{p:g}": agreement(v) for p, v in sorted(by_p.items())},
+            "by_type_and_governing": {t: {g: agreement(v) for g, v in sorted(d.items())} for t, d in by_tg.items()}}
+
+
 def _compute_on_executor(cases: list[tuple[str, float]], solver: SolverSettings | None, cache_dir: Path | None,
                          executor: SweepExecutor, log: Callable[[str], None]) -> dict[tuple[str, float], ComputedTable]:
     """Every case's table through ``executor`` at once (a thread per table waits for its tasks)."""
@@ -324,6 +350,8 @@ def _summarise(tables: dict[tuple[str, float], ComputedTable], comparisons: list
                      for k, cells in by_type.items()},
         # the cells whose published height lies below the standard limit (a motion decided them)
         "uncapped": agreement(c["difference_m"] for cells in by_type.values() for c in cells if c.get("uncapped")),
+        # the same cells by what decided them in the computed table, and by period
+        "uncapped_breakdown": uncapped_breakdown(comparisons),
         "trends": tr, "size_trend_by_type": st,
         # the same counts on the note's own tables: the level the computed ones are read against
         "trends_in_published": published_trends(tables),
@@ -376,6 +404,7 @@ def write_report(report: dict[str, Any], out_dir: Path) -> None:
                 if uv["cells"] else "| 0 | – | – | – |")
         L.append(f"| {k} | {v['cells']} | {v['within_0_05_m']:.1%} | {v['within_0_10_m']:.1%} | {v['mean_difference_m']:+.3f} "
                  + tail)
+    L += _breakdown_lines(report.get("uncapped_breakdown"))
     tr = report["trends"]
     pt = (report.get("trends_in_published") or {}).get("trends", {})
     L += ["", "## The note's trends in the computed tables", "",
@@ -410,3 +439,32 @@ def write_report(report: dict[str, Any], out_dir: Path) -> None:
         L.append("")
     L.append("Cells: computed / published (governing component; fende = fender deflection).")
     (out_dir / "tn779_tables_5_11.md").write_text("\n".join(L) + "\n", encoding="utf-8")
+
+
+def _breakdown_lines(b: dict[str, Any] | None) -> list[str]:
+    """The report's section on the cells below the limit by governing component and by period."""
+    if not b or not b["by_governing"]:
+        return []
+
+    def row(name: str, a: dict[str, Any]) -> str:
+        return (f"| {name} | {a['cells']} | {a['within_0_05_m']:.1%} | {a['within_0_10_m']:.1%} "
+                f"| {a['mean_difference_m']:+.3f} |")
+
+    head = "| cells | within ±0.05 m | within ±0.10 m | mean difference [m] |"
+    L = ["", "## Below the limit: by what decided the computed cell, and by period", "",
+         "The cells whose published height lies below the standard limit, grouped by the component that "
+         "governs the *computed* cell (the note does not say which governed its own) and by period. "
+         "A positive mean difference means the computed motions are smaller than the note's: the "
+         "computed allowable height is higher.", "",
+         "| governing component " + head, "|---|---|---|---|---|"]
+    L += [row(g.replace("_", " "), a) for g, a in b["by_governing"].items()]
+    L += ["", "| period " + head, "|---|---|---|---|---|"]
+    L += [row(f"{p} s", a) for p, a in b["by_period_s"].items()]
+    comps = sorted({g for d in b["by_type_and_governing"].values() for g in d})
+    L += ["", "Mean difference [m] (cells) by ship type and governing component:", "",
+          "| ship type | " + " | ".join(g.replace("_", " ") for g in comps) + " |",
+          "|---|" + "---|" * len(comps)]
+    for t, d in b["by_type_and_governing"].items():
+        L.append(f"| {t} | " + " | ".join(
+            f"{d[g]['mean_difference_m']:+.2f} ({d[g]['cells']})" if g in d else "–" for g in comps) + " |")
+    return L

@@ -136,6 +136,12 @@ def test_validation_subset(env, tmp_path):
     text = (tmp_path / "tn779_tables_5_11.md").read_text()
     assert "within ±0.05 m" in text and "general_cargo 10000" in text
     assert "the note's tables: holds" in text
+    # the cells below the limit, again by what decided the computed cell: every one counted once
+    b = report["uncapped_breakdown"]
+    assert sum(a["cells"] for a in b["by_governing"].values()) == report["uncapped"]["cells"]
+    assert sum(a["cells"] for a in b["by_period_s"].values()) == report["uncapped"]["cells"]
+    if report["uncapped"]["cells"]:
+        assert "Below the limit: by what decided the computed cell" in text
 
 
 def test_cases_that_share_a_database_go_to_one_worker_largest_grids_first():

@@ -101,7 +101,48 @@ def assemble(
         components (e.g. ``line_load``, :func:`calmberth.allowable.loads.line_load_heights`)
     """
     crit = {c: (getattr(criteria, f) if f else fender_allowable_deflection_m) for c, f in COMPONENTS.items()}
-    na, npd = len(angles_deg), len(periods_s)
+    fitted = _fit_and_govern(maxima, heights_m, crit, standard_limit_m, fit_form, extra_criteria)
+    return ComputedTable(
+        request_hash=request_hash, case_type=case_type, size=size, standard_limit_m=standard_limit_m,
+        heights_m=[float(h) for h in heights_m], periods_s=[float(p) for p in periods_s],
+        angles_deg=[float(a) for a in angles_deg], criteria=crit,
+        maxima={c: np.asarray(maxima[c], float).tolist() for c in COMPONENTS},
+        **fitted, provenance=provenance,
+        line_tension_max_n=None if line_tension_max_n is None else np.asarray(line_tension_max_n, float).tolist(),
+        maxima_standard_error=None if maxima_standard_error is None else {
+            c: np.asarray(maxima_standard_error[c], float).tolist() for c in COMPONENTS},
+        record_seeds=None if record_seeds is None else [int(x) for x in record_seeds],
+    )
+
+
+def refit(table: ComputedTable, fit_form: FitForm) -> ComputedTable:
+    """The same table with its maxima fitted by another form: what the solver gives with
+    ``fit_form`` set to it, since the fit does not enter the simulation (the records, the maxima
+    and the loads are the table's own).  The governing heights and the table follow; a line-load
+    criterion the table was computed with governs as before.  ``provenance["settings"]`` names
+    the new form and ``provenance["refit_from"]`` the old one; ``request_hash`` stays that of
+    the request whose records these are, so a refitted table is for comparison, not for a
+    cache keyed by request.
+    """
+    extra = None
+    criterion = (table.loads or {}).get("criterion") or {}
+    if criterion.get("on"):
+        extra = {"line_load": np.array([[math.inf if v is None else v for v in row] for row in criterion["heights_m"]])}
+    maxima = {c: np.asarray(v, float) for c, v in table.maxima.items()}
+    fitted = _fit_and_govern(maxima, np.asarray(table.heights_m, float), table.criteria, table.standard_limit_m,
+                             fit_form, extra)
+    prov = dict(table.provenance)
+    settings = dict(prov.get("settings") or {})
+    prov["refit_from"] = settings.get("fit_form")
+    prov["settings"] = {**settings, "fit_form": fit_form}
+    return table.model_copy(update={**fitted, "provenance": prov})
+
+
+def _fit_and_govern(maxima: dict[str, np.ndarray], heights_m: np.ndarray, crit: dict[str, float | None],
+                    standard_limit_m: float, fit_form: FitForm,
+                    extra_criteria: dict[str, np.ndarray] | None) -> dict[str, Any]:
+    """The fits, per-component heights, governing component and capped table of the maxima."""
+    na, npd = np.asarray(maxima["surge"]).shape[:2]
     fits: dict[str, list[list[dict[str, Any]]]] = {}
     comps: dict[str, list[list[float | None]]] = {}
     beyond: dict[str, list[list[bool]]] = {}
@@ -134,15 +175,5 @@ def assemble(
         gov_m.append(gm)
         gov_c.append(gc)
         table.append(tr)
-    return ComputedTable(
-        request_hash=request_hash, case_type=case_type, size=size, standard_limit_m=standard_limit_m,
-        heights_m=[float(h) for h in heights_m], periods_s=[float(p) for p in periods_s],
-        angles_deg=[float(a) for a in angles_deg], criteria=crit,
-        maxima={c: np.asarray(maxima[c], float).tolist() for c in COMPONENTS},
-        fits=fits, components=comps, beyond_fit=beyond, governing_m=gov_m, governing_component=gov_c,
-        table_m=table, provenance=provenance,
-        line_tension_max_n=None if line_tension_max_n is None else np.asarray(line_tension_max_n, float).tolist(),
-        maxima_standard_error=None if maxima_standard_error is None else {
-            c: np.asarray(maxima_standard_error[c], float).tolist() for c in COMPONENTS},
-        record_seeds=None if record_seeds is None else [int(x) for x in record_seeds],
-    )
+    return {"fits": fits, "components": comps, "beyond_fit": beyond, "governing_m": gov_m,
+            "governing_component": gov_c, "table_m": table}

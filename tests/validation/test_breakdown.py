@@ -1,0 +1,44 @@
+"""The validation's breakdown of the cells below the limit by governing component and period."""
+
+from __future__ import annotations
+
+import pytest
+
+from calmberth.validation import _breakdown_lines, uncapped_breakdown
+
+
+def _cell(period_s, governing, difference_m, uncapped=True):
+    return {"period_s": period_s, "governing": governing, "difference_m": difference_m, "uncapped": uncapped,
+            "angle_deg": 30.0, "published_m": 0.2, "computed_m": 0.2 + difference_m}
+
+
+COMPARISONS = [
+    {"case_type": "general_cargo", "cells": [_cell(8.0, "roll", 0.10), _cell(8.0, "roll", 0.0),
+                                             _cell(15.0, "sway", -0.05), _cell(15.0, "sway", 0.3, uncapped=False)]},
+    {"case_type": "tanker", "cells": [_cell(15.0, "sway", 0.20), _cell(12.0, None, 0.0)]},
+]
+
+
+def test_only_cells_below_the_limit_count_each_once():
+    b = uncapped_breakdown(COMPARISONS)
+    assert {g: a["cells"] for g, a in b["by_governing"].items()} == {"none": 1, "roll": 2, "sway": 2}
+    assert {p: a["cells"] for p, a in b["by_period_s"].items()} == {"8": 2, "12": 1, "15": 2}
+    # the capped cell (+0.3 m) is left out of sway's mean: (-0.05 + 0.20) / 2
+    assert b["by_governing"]["sway"]["mean_difference_m"] == pytest.approx(0.075)
+    assert b["by_governing"]["roll"]["within_0_05_m"] == pytest.approx(0.5)
+    assert b["by_governing"]["roll"]["within_0_10_m"] == pytest.approx(1.0)
+    assert b["by_type_and_governing"]["tanker"]["sway"]["cells"] == 1
+    assert "roll" not in b["by_type_and_governing"]["tanker"]
+
+
+def test_periods_are_in_ascending_order_and_the_report_lists_them():
+    b = uncapped_breakdown(COMPARISONS)
+    assert list(b["by_period_s"]) == ["8", "12", "15"]
+    text = "\n".join(_breakdown_lines(b))
+    assert "| roll | 2 | 50.0% | 100.0% | +0.050 |" in text
+    assert "| 12 s | 1 |" in text
+    assert "| tanker | +0.00 (1) | – | +0.20 (1) |" in text  # columns: none, roll, sway
+
+
+def test_no_cells_below_the_limit_no_section():
+    assert _breakdown_lines(uncapped_breakdown([{"case_type": "x", "cells": [_cell(8.0, "roll", 0.0, False)]}])) == []
