@@ -29,11 +29,18 @@ def tables():
 
 
 def test_refit_gives_the_solvers_table_of_the_other_form(tables):
-    got = refit(tables["quadratic_origin"], "linear")
+    ship = _request("linear").ship
+    got = refit(tables["quadratic_origin"], "linear", ship=ship)
     want = tables["linear"]
     assert got.maxima == want.maxima  # the same records: the form did not enter the simulation
     for k in FITTED:
         assert getattr(got, k) == getattr(want, k), k
+    # the loads at the allowable heights are recomputed for the new table, not copied (a table
+    # whose loads at the allowable heights were lost gets them back)
+    assert got.loads == want.loads
+    q = tables["quadratic_origin"]
+    lost = q.model_copy(update={"loads": {**q.loads, "at_allowable": None, "summary": None}})
+    assert refit(lost, "linear", ship=ship).loads == want.loads
     assert got.provenance["settings"]["fit_form"] == "linear"
     assert got.provenance["refit_from"] == "quadratic_origin"
 
@@ -48,3 +55,8 @@ def test_refit_to_its_own_form_changes_nothing(tables):
     same = refit(t, "linear")
     for k in FITTED:
         assert getattr(same, k) == getattr(t, k), k
+
+
+def test_without_the_ship_a_refitted_table_has_no_stale_loads(tables):
+    assert tables["quadratic_origin"].loads is not None
+    assert refit(tables["quadratic_origin"], "linear").loads is None

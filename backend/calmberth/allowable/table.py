@@ -4,7 +4,8 @@ One job: from the simulated maxima of a sweep (component x angle x period x heig
 fits, the uncapped per-component heights (the form of TN-779 Table 4), the governing component,
 and the capped, rounded table (the form of Tables 5-11).
 
-Depends on: numpy, pydantic, :mod:`calmberth.allowable.regression`, :mod:`calmberth.catalogue`.
+Depends on: numpy, pydantic, :mod:`calmberth.allowable.regression`, :mod:`calmberth.allowable.loads`
+(a refitted table's loads), :mod:`calmberth.catalogue`.
 """
 
 from __future__ import annotations
@@ -15,8 +16,9 @@ from typing import Any
 import numpy as np
 from pydantic import BaseModel, ConfigDict
 
+from calmberth.allowable.loads import table_loads
 from calmberth.allowable.regression import FitForm, fit_maxima, governing, height_at_criterion, table_value
-from calmberth.catalogue import AllowableHeightTable, CriteriaSet
+from calmberth.catalogue import AllowableHeightTable, CriteriaSet, Ship
 
 #: The components of the note's regression, with the criteria field that limits each.
 COMPONENTS: dict[str, str | None] = {
@@ -115,14 +117,17 @@ def assemble(
     )
 
 
-def refit(table: ComputedTable, fit_form: FitForm) -> ComputedTable:
+def refit(table: ComputedTable, fit_form: FitForm, ship: Ship | None = None) -> ComputedTable:
     """The same table with its maxima fitted by another form: what the solver gives with
-    ``fit_form`` set to it, since the fit does not enter the simulation (the records, the maxima
-    and the loads are the table's own).  The governing heights and the table follow; a line-load
-    criterion the table was computed with governs as before.  ``provenance["settings"]`` names
-    the new form and ``provenance["refit_from"]`` the old one; ``request_hash`` stays that of
-    the request whose records these are, so a refitted table is for comparison, not for a
-    cache keyed by request.
+    ``fit_form`` set to it, since the fit does not enter the simulation (the records and their
+    maxima are the table's own).  The governing heights and the table follow; a line-load
+    criterion the table was computed with governs as before.
+
+    The loads at the allowable heights move with the table: with ``ship`` (the table's) they are
+    recomputed from the table's per-cell loads; without it a table that has loads gets none.
+    ``provenance["settings"]`` names the new form and ``provenance["refit_from"]`` the old one;
+    ``request_hash`` stays that of the request whose records these are, so a refitted table is
+    for comparison, not for a cache keyed by request.
     """
     extra = None
     criterion = (table.loads or {}).get("criterion") or {}
@@ -135,7 +140,17 @@ def refit(table: ComputedTable, fit_form: FitForm) -> ComputedTable:
     settings = dict(prov.get("settings") or {})
     prov["refit_from"] = settings.get("fit_form")
     prov["settings"] = {**settings, "fit_form": fit_form}
-    return table.model_copy(update={**fitted, "provenance": prov})
+    loads = None
+    if table.loads is not None and ship is not None:
+        cell = table.loads["per_cell"]
+        loads = table_loads(ship=ship, heights_m=np.asarray(table.heights_m, float), table_m=fitted["table_m"],
+                            line_tension_max_n=np.asarray(cell["line_tension_max_n"], float),
+                            fender_deflection_m=np.asarray(cell["fender_deflection_max_m"], float),
+                            fender_reaction_n=np.asarray(cell["fender_reaction_max_n"], float),
+                            fender_energy_j=np.asarray(cell["fender_energy_max_j"], float),
+                            line_share_limit=table.loads["line_share_limit"])
+        loads["criterion"] = criterion or {"on": False}
+    return table.model_copy(update={**fitted, "provenance": prov, "loads": loads})
 
 
 def _fit_and_govern(maxima: dict[str, np.ndarray], heights_m: np.ndarray, crit: dict[str, float | None],
