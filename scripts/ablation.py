@@ -83,6 +83,8 @@ def configurations() -> dict[str, tuple[str, dict[str, str]]]:
     for key, (label, _) in CHANGES.items():
         out[f"all_but_{key}"] = (f"all but {label}", {key: BEFORE[key]})
     out["all"] = ("all changes (solver 5 defaults)", {})
+    # the statistic's length, which the note does not state (default 1,800 s, docs/decisions.md)
+    out["records_3600"] = ("solver 5, records of 3,600 s instead of 1,800 s", {"duration_s": "3600"})
     return out
 
 
