@@ -25,10 +25,8 @@ from pathlib import Path
 ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT / "backend"))
 
-from calmberth.allowable.request import SolverSettings  # noqa: E402
-from calmberth.allowable.table import ComputedTable, refit  # noqa: E402
 from calmberth.catalogue import load_catalogue  # noqa: E402
-from calmberth.validation import _summarise, all_cases, compare, published_trends, trends  # noqa: E402
+from calmberth.validation import all_cases, published_trends, report_from_stored  # noqa: E402
 
 #: The settings that undo one change each (the values before issue 12).  The roll-damping fix (a
 #: defect: the assembled model's free decay now gives the catalogue's ratio) has no switch, so it
@@ -57,22 +55,6 @@ REFITS = {
     "fit_linear": ("solver 5, maxima fitted y = a + bH (the note's regression line, with intercept)", "linear"),
     "fit_proportional": ("solver 5, maxima fitted y = aH (through the origin)", "proportional"),
 }
-
-
-def refit_report(validation_dir: Path, fit_form: str) -> dict:
-    """The validation report of the stored solver 5 tables with their maxima refitted."""
-    old = json.loads((validation_dir / "tn779_tables_5_11.json").read_text(encoding="utf-8"))
-    stored = json.loads((validation_dir / "computed_tables.json").read_text(encoding="utf-8"))
-    tables, comparisons = {}, []
-    for case in old["cases"]:
-        t, size = case["case_type"], float(case["size"])
-        tab = refit(ComputedTable.model_validate(stored[f"{t}_{int(size)}"]), fit_form)
-        comp = compare(tab, t, size)
-        comp["trends"] = trends(tab)
-        tables[(t, size)] = tab
-        comparisons.append(comp)
-    solver = SolverSettings.model_validate({**old["solver"], "fit_form": fit_form})
-    return _summarise(tables, comparisons, solver, 0.0)
 
 
 def configurations() -> dict[str, tuple[str, dict[str, str]]]:
@@ -208,7 +190,7 @@ def main() -> int:
         elif name in kept:
             results[name] = (label, {k: v for k, v in kept[name].items() if k != "label"})
     for name, (label, form) in REFITS.items():
-        results[name] = (label, score(refit_report(ROOT / "docs" / "validation", form)))
+        results[name] = (label, score(report_from_stored(ROOT / "docs" / "validation", fit_form=form)))
     write(results, ROOT / "docs" / "validation" / "ablation.md")
     print(f"wrote docs/validation/ablation.md ({len(results)} configurations)", file=sys.stderr)
     return 0

@@ -26,7 +26,7 @@ from calmberth.allowable.comparison import DEFAULT_ERRATA, Errata, compare_with_
 from calmberth.allowable.request import SolverSettings, catalogue_request
 from calmberth.allowable.sweep import (SweepExecutor, compute_table, compute_table_cached, table_cache_path,
                                       table_hydro_inputs)
-from calmberth.allowable.table import ComputedTable
+from calmberth.allowable.table import ComputedTable, refit
 from calmberth.catalogue import load_catalogue
 from calmberth.hydrodynamics import cache as hydro_cache
 from calmberth.hydrodynamics.parallel import init_single_thread_worker
@@ -360,6 +360,44 @@ def _summarise(tables: dict[tuple[str, float], ComputedTable], comparisons: list
         "elapsed_s": elapsed_s,
         "tables": {f"{t}_{int(s)}": tab.model_dump(mode="json") for (t, s), tab in tables.items()},
     }
+
+
+class StoredReportMismatch(ValueError):
+    """A stored table compared anew does not give the stored report's cells."""
+
+
+def report_from_stored(out_dir: Path, fit_form: str | None = None) -> dict[str, Any]:
+    """The report of the tables a validation run stored in ``out_dir`` (``computed_tables.json``
+    beside ``tn779_tables_5_11.json``), compared and summarised anew without computing anything:
+    for a new form of the report, or (``fit_form``) for the same records with their maxima fitted
+    by another form (:func:`calmberth.allowable.table.refit`).  Compute times and the run's
+    elapsed time are the stored run's.  ``report["tables"]`` holds the stored JSON as it was.
+
+    Raises StoredReportMismatch if, without a refit, a recomputed comparison differs from the
+    stored one in any cell: then the comparison rules have changed, and the report must come from
+    a new run.
+    """
+    old = json.loads((Path(out_dir) / "tn779_tables_5_11.json").read_text(encoding="utf-8"))
+    stored = json.loads((Path(out_dir) / "computed_tables.json").read_text(encoding="utf-8"))
+    tables: dict[tuple[str, float], ComputedTable] = {}
+    comparisons = []
+    for case in old["cases"]:
+        t, s = case["case_type"], float(case["size"])
+        tab = ComputedTable.model_validate(stored[f"{t}_{int(s)}"])
+        if fit_form is not None:
+            tab = refit(tab, fit_form)  # type: ignore[arg-type]
+        comp = compare(tab, t, s)
+        if fit_form is None and comp["cells"] != case["cells"]:
+            raise StoredReportMismatch(f"{t} {s:g}: the stored table compared anew differs from the stored report")
+        comp["trends"] = trends(tab)
+        comp["compute_time_s"], comp["hydro_time_s"] = case["compute_time_s"], case.get("hydro_time_s")
+        tables[(t, s)] = tab
+        comparisons.append(comp)
+    solver = {**old["solver"], **({"fit_form": fit_form} if fit_form is not None else {})}
+    report = _summarise(tables, comparisons, SolverSettings.model_validate(solver), old["elapsed_s"])
+    if fit_form is None:
+        report["tables"] = stored  # as stored, not re-serialised (fields added since would appear)
+    return report
 
 
 def write_report(report: dict[str, Any], out_dir: Path) -> None:
