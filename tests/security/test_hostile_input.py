@@ -146,6 +146,27 @@ def test_405_lists_every_allowed_method(make_client):
     assert r.status_code == 405 and r.headers["allow"] == "POST"
 
 
+def test_allowed_methods_come_from_the_routes_as_the_openapi_document_gives_them(make_client):
+    from calmberth.api.security import API_PREFIX, api_route_methods
+
+    app = make_client().app
+    from_routes = {t: ms for t, _, _, ms in api_route_methods(app)}
+    documented = {t: {m.upper() for m in item if m in ("get", "post", "put", "patch", "delete")}
+                  for t, item in app.openapi()["paths"].items() if t.startswith(API_PREFIX)}
+    assert {t: from_routes.get(t) for t in documented} == documented
+    # and the one API route the document leaves out, the document itself
+    assert set(from_routes) - set(documented) == {f"{API_PREFIX}/openapi.json"}
+
+
+def test_the_first_api_request_does_not_build_the_openapi_document(make_client):
+    # building it takes over a second, and the check of the method runs in the event loop: every
+    # other request would wait for it (seen: the first GET of a new server took 1.6 s)
+    c = make_client()
+    assert c.request("PATCH", "/api/v1/ports").status_code == 405
+    assert c.get("/api/v1/ports").status_code == 200
+    assert c.app.openapi_schema is None
+
+
 def test_openapi_at_the_root_too(make_client):
     c = make_client()
     assert c.get("/openapi.json").json() == c.get("/api/v1/openapi.json").json()

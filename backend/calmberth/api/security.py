@@ -294,6 +294,28 @@ def _netloc(origin: str) -> str | None:
     return netloc
 
 
+_METHODS = ("GET", "POST", "PUT", "PATCH", "DELETE")
+
+
+def api_route_methods(fastapi_app: Any) -> list[tuple[str, re.Pattern[str], int, set[str]]]:
+    """(path template, its pattern, its number of literal segments, its methods) of every route
+    under the API prefix, the methods of routes sharing a template merged.  The routes of
+    included routers are walked as FastAPI's own OpenAPI document walks them."""
+    from fastapi.routing import iter_route_contexts
+
+    by_template: dict[str, set[str]] = {}
+    for r in iter_route_contexts(fastapi_app.routes):
+        path, methods = r.path_format, r.methods
+        if isinstance(path, str) and path.startswith(API_PREFIX) and methods:
+            by_template.setdefault(path, set()).update(m for m in methods if m in _METHODS)
+    out = []
+    for template, ms in by_template.items():
+        rx = re.compile("^" + re.sub(r"\\\{[^}]+\\\}", "[^/]+", re.escape(template)) + "$")
+        literal = sum(1 for seg in template.split("/") if seg and not seg.startswith("{"))
+        out.append((template, rx, literal, ms))
+    return out
+
+
 class SecurityMiddleware:
     """See the module docstring.  ``fastapi_app`` gives the routes (for a correct ``Allow``)."""
 
@@ -467,18 +489,17 @@ class SecurityMiddleware:
         await send({"type": "http.response.body", "body": body})
 
     def _allowed_methods(self, scope: Scope) -> list[str] | None:
-        """The methods the OpenAPI document gives for the request's path (None: no such path).
+        """The methods the application's API routes give for the request's path (None: no such
+        path).
 
         A literal segment beats a parameter, as in the routing: ``/allowable-tables/import`` is
-        the import (POST), not ``/allowable-tables/{table_id}``."""
+        the import (POST), not ``/allowable-tables/{table_id}``.  Read from the routes, not from
+        the OpenAPI document (the same paths and methods, tests/security): building that document
+        takes over a second and would stall the event loop on the first API request."""
         if self.fastapi_app is None:
             return None
         if self._paths is None:
-            self._paths = []
-            for template, item in self.fastapi_app.openapi().get("paths", {}).items():
-                rx = re.compile("^" + re.sub(r"\\\{[^}]+\\\}", "[^/]+", re.escape(template)) + "$")
-                literal = sum(1 for seg in template.split("/") if seg and not seg.startswith("{"))
-                self._paths.append((rx, literal, {m.upper() for m in item if m in ("get", "post", "put", "patch", "delete")}))
+            self._paths = [(rx, literal, ms) for _, rx, literal, ms in api_route_methods(self.fastapi_app)]
         path = scope.get("path", "")
         found = [(lit, ms) for rx, lit, ms in self._paths if rx.match(path)]
         if not found:

@@ -95,9 +95,10 @@ class FakeCompute:
         total = g.n_cases
         per_angle = len(g.heights_m) * len(g.periods_s)
         for i in range(len(g.angles_deg)):
-            if self.gate is not None:
+            gate = self.gate  # once: a test may open the gate and set it to None meanwhile
+            if gate is not None:
                 t0 = time.monotonic()
-                while not self.gate.wait(0.02):
+                while not gate.wait(0.02):
                     if cancelled is not None and cancelled():
                         raise Cancelled("cancelled while waiting")
                     if time.monotonic() - t0 > self.gate_timeout_s:
