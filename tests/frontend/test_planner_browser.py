@@ -226,10 +226,11 @@ def test_job_phases_and_a_time_left_that_moves(page, api, shot):  # noqa: ANN001
     page.select_option("#al-berth", "T")
     page.check("#al-source input[value=computed]")
     page.wait_for_selector("#btn-compute")
-    state = {"job": dict(JOB), "answer": True, "cancelled": False}
+    state = {"job": dict(JOB), "answer": True, "cancelled": False, "unanswered": 0}
 
     def job_route(route):  # noqa: ANN001
         if not state["answer"]:  # the server busy: no answer (the poll fails; the page keeps counting)
+            state["unanswered"] += 1
             return route.abort()
         route.fulfill(status=200, content_type="application/json", body=json.dumps(state["job"]))
 
@@ -248,10 +249,13 @@ def test_job_phases_and_a_time_left_that_moves(page, api, shot):  # noqa: ANN001
     state["answer"] = False
     first = label.inner_text()
     e0 = int(re.search(r"(\d+) s elapsed", first).group(1))
-    page.wait_for_timeout(2600)
+    # Wait for the figure to move rather than for a fixed time: a loaded CI machine may run the
+    # page's 1 s ticker late (a fixed 2.6 s wait failed there once), but a ticker that never runs
+    # (the issue) still fails here, after 20 s.
+    page.wait_for_function("(e0) => { const m = document.querySelector('#job-progress')?.textContent.match(/(\\d+) s elapsed/);"
+                           " return m && Number(m[1]) >= e0 + 2; }", arg=e0, timeout=20_000)
     later = label.inner_text()
-    e1 = int(re.search(r"(\d+) s elapsed", later).group(1))
-    assert e1 >= e0 + 2, (first, later)
+    assert state["unanswered"] >= 1, "the page did not poll while the server was silent"
     left0 = int(re.search(r"about (\d+) s left", first).group(1))
     left1 = int(re.search(r"about (\d+) s left", later).group(1))
     assert left1 <= left0 - 2, (first, later)

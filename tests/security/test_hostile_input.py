@@ -167,6 +167,21 @@ def test_the_first_api_request_does_not_build_the_openapi_document(make_client):
     assert c.app.openapi_schema is None
 
 
+def test_the_routes_are_read_at_startup_not_by_the_first_request(make_client, monkeypatch):
+    # reading them builds every route's state (0.25 s on a quiet machine, 2.7 s on a loaded CI
+    # machine, where it stalled the first GET of a new server and every request behind it)
+    from calmberth.api import security
+
+    calls: list[int] = []
+    real = security.api_route_methods
+    monkeypatch.setattr(security, "api_route_methods", lambda app: calls.append(1) or real(app))
+    c = make_client()  # started: its lifespan has run
+    assert calls == [1]
+    assert c.request("PATCH", "/api/v1/ports").status_code == 405
+    assert c.get("/api/v1/ports").status_code == 200
+    assert calls == [1]
+
+
 def test_openapi_at_the_root_too(make_client):
     c = make_client()
     assert c.get("/openapi.json").json() == c.get("/api/v1/openapi.json").json()

@@ -329,6 +329,11 @@ class SecurityMiddleware:
         self._paths: list[tuple[re.Pattern[str], int, set[str]]] | None = None
 
     async def __call__(self, scope: Scope, receive: Receive, send: Send) -> None:
+        if scope["type"] == "lifespan":
+            # Walk the routes at startup, before the server takes a request: the walk builds every
+            # route's state (0.25 s here, 2.7 s on a loaded CI machine) and, left to the first API
+            # request, would stall the event loop and every request behind it.
+            self._route_table()
         if scope["type"] != "http":
             await self.app(scope, receive, send)
             return
@@ -488,6 +493,14 @@ class SecurityMiddleware:
         await send({"type": "http.response.start", "status": status, "headers": hdrs})
         await send({"type": "http.response.body", "body": body})
 
+    def _route_table(self) -> list[tuple[re.Pattern[str], int, set[str]]]:
+        """The API routes' patterns and methods, read once (at startup when the server runs the
+        lifespan; else at the first request that needs them)."""
+        if self._paths is None:
+            self._paths = ([] if self.fastapi_app is None else
+                           [(rx, literal, ms) for _, rx, literal, ms in api_route_methods(self.fastapi_app)])
+        return self._paths
+
     def _allowed_methods(self, scope: Scope) -> list[str] | None:
         """The methods the application's API routes give for the request's path (None: no such
         path).
@@ -495,13 +508,12 @@ class SecurityMiddleware:
         A literal segment beats a parameter, as in the routing: ``/allowable-tables/import`` is
         the import (POST), not ``/allowable-tables/{table_id}``.  Read from the routes, not from
         the OpenAPI document (the same paths and methods, tests/security): building that document
-        takes over a second and would stall the event loop on the first API request."""
+        takes over a second and would stall the event loop on the first API request; the routes
+        are read at startup (``_route_table``)."""
         if self.fastapi_app is None:
             return None
-        if self._paths is None:
-            self._paths = [(rx, literal, ms) for _, rx, literal, ms in api_route_methods(self.fastapi_app)]
         path = scope.get("path", "")
-        found = [(lit, ms) for rx, lit, ms in self._paths if rx.match(path)]
+        found = [(lit, ms) for rx, lit, ms in self._route_table() if rx.match(path)]
         if not found:
             return None
         best = max(lit for lit, _ in found)
