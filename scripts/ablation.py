@@ -67,12 +67,12 @@ def configurations() -> dict[str, tuple[str, dict[str, str]]]:
     out["all"] = ("all changes (solver 5 defaults)", {})
     # the statistic's length, which the note does not state (default 1,800 s, docs/decisions.md)
     out["records_3600"] = ("solver 5, records of 3,600 s instead of 1,800 s", {"duration_s": "3600"})
-    # the low-frequency damping's ratio, which neither the note nor its source fixes ("a few
-    # percent of critical", Wichers 1988; default 5 %, docs/decisions.md): what the number is worth
     # the BEM's frequency grid: the dense grid of the convergence check (docs/solver/
     # hydrodynamics.md, "Frequency grid"; the 24 production frequencies are every 4th of it)
     out["n_omega_93"] = ("solver 5, 93 BEM frequencies instead of 24 (the convergence check's dense grid)",
                          {"n_omega": "93"})
+    # the low-frequency damping's ratio, which neither the note nor its source fixes ("a few
+    # percent of critical", Wichers 1988; default 5 %, docs/decisions.md): what the number is worth
     for pct in ("2", "1"):
         out[f"lf_damping_{pct}pct"] = (f"solver 5, low-frequency damping {pct} % instead of 5 %",
                                        {"low_frequency_damping_ratio": f"0.0{pct}"})

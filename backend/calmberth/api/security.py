@@ -46,6 +46,7 @@ from typing import Any
 import numpy as np
 from fastapi import Request
 from fastapi.exceptions import RequestValidationError
+from fastapi.routing import iter_route_contexts
 from pydantic import TypeAdapter, ValidationError
 from starlette.types import ASGIApp, Message, Receive, Scope, Send
 
@@ -301,8 +302,6 @@ def api_route_methods(fastapi_app: Any) -> list[tuple[str, re.Pattern[str], int,
     """(path template, its pattern, its number of literal segments, its methods) of every route
     under the API prefix, the methods of routes sharing a template merged.  The routes of
     included routers are walked as FastAPI's own OpenAPI document walks them."""
-    from fastapi.routing import iter_route_contexts
-
     by_template: dict[str, set[str]] = {}
     for r in iter_route_contexts(fastapi_app.routes):
         path, methods = r.path_format, r.methods
@@ -510,8 +509,6 @@ class SecurityMiddleware:
         the OpenAPI document (the same paths and methods, tests/security): building that document
         takes over a second and would stall the event loop on the first API request; the routes
         are read at startup (``_route_table``)."""
-        if self.fastapi_app is None:
-            return None
         path = scope.get("path", "")
         found = [(lit, ms) for rx, lit, ms in self._route_table() if rx.match(path)]
         if not found:
