@@ -19,6 +19,11 @@ recorded beside every figure: the machine is shared.
   polling) -- the target is <= 10 %; ``tasks.overhead_share_1_worker`` -- the same from the
   1-worker cluster's own task stream (its wall time not spent in a task), which the machine's
   load does not blur;
+* ``batch_compute_s`` -- the batch tasks' compute time summed per table: in the 1-worker
+  cluster's task stream against the same tasks timed in this process; what the worker process
+  itself does to the same code (``worker_environment``: a nanny sets MALLOC_TRIM_THRESHOLD_,
+  which made every new block array of the wave synthesis an mmap with page faults until the
+  synthesis kept its work arrays -- about 10 % of the loop);
 * ``efficiency_2_workers`` -- in-process time / (2 x cluster time);
 * ``median_cpu_s``, ``cpu_overhead_*`` -- the same runs in CPU time: this process (the client and
   the LocalCluster's scheduler, which runs in it) plus the cluster's worker processes, against
@@ -66,9 +71,26 @@ class InProcessSameTasks(InProcessSweep):
 
     def __init__(self, cases_per_task: int) -> None:
         self._cases_per_task = cases_per_task
+        self.batch_s: list[float] = []  # each batch task's time, as the worker's task stream has them
 
     def cases_per_task(self, request):
         return self._cases_per_task
+
+    def run(self, request, tasks, **kwargs):
+        model, results = super().run(request, tasks, **kwargs)
+
+        def timed():
+            it = iter(results)
+            while True:
+                t0 = time.perf_counter()
+                try:
+                    item = next(it)
+                except StopIteration:
+                    return
+                self.batch_s.append(time.perf_counter() - t0)
+                yield item
+
+        return model, timed()
 
 
 def load() -> list[float]:
@@ -181,7 +203,11 @@ def main() -> None:
         assert warm.components == ref.components and warm.table_m == ref.table_m, "cluster table differs"
     report["identical_tables"] = True
 
-    rounds, streams = [], {1: [], 2: []}
+    # the workers' allocator settings (a Dask nanny sets MALLOC_TRIM_THRESHOLD_ for its worker,
+    # which turns off glibc's dynamic mmap threshold: every large new array is a fresh mmap)
+    report["worker_environment"] = {k: clusters[1][1].run(os.environ.get, k) for k in ("MALLOC_TRIM_THRESHOLD_",)}
+    report["worker_environment"] = {k: sorted(set(v.values()), key=str) for k, v in report["worker_environment"].items()}
+    rounds, streams, same_task_s = [], {1: [], 2: []}, []
     for r in range(args.rounds):
         row: dict = {}
         for what in ("in_process", "in_process_same_tasks", "dask_2", "dask_1"):
@@ -192,7 +218,9 @@ def main() -> None:
             if what == "in_process":
                 compute_table(req)
             elif what == "in_process_same_tasks":
+                same_tasks.batch_s = []
                 compute_table(req, executor=same_tasks)
+                same_task_s.append(sum(same_tasks.batch_s))
             else:
                 n = int(what[-1])
                 with get_task_stream(clusters[n][1]) as ts:
@@ -242,6 +270,13 @@ def main() -> None:
                 per_case.append(t["compute_s"] / len(tasks[number]))
     batch_s = [t["compute_s"] for s in streams[1] for t in s if t["key"].startswith("calmberth-batch-")]
     busy_1 = statistics.median(sum(t["compute_s"] for t in s) for s in streams[1])
+    # the batch tasks' own compute time, in the worker against in this process: what the worker
+    # process does to the same code (its allocator settings, its background threads), apart from
+    # the scheduling, the transfers and the model task
+    batch_busy_1 = statistics.median(sum(t["compute_s"] for t in s if str(t["key"]).startswith("calmberth-batch-"))
+                                     for s in streams[1])
+    report["batch_compute_s"] = {"worker_1": round(batch_busy_1, 3), "in_process": round(statistics.median(same_task_s), 3),
+                                 "worker_over_in_process": round(batch_busy_1 / statistics.median(same_task_s) - 1, 3)}
     overhead_per_task = max(0.0, (t_d1 - busy_1) / (len(tasks) + 1))
     report["tasks"] = {
         "model_task_s": [round(x, 3) for x in model_s], "batch_task_s": [round(x, 3) for x in batch_s],
@@ -311,6 +346,7 @@ def main() -> None:
         cl.close()
     Path(args.out).write_text(json.dumps(report, indent=1) + "\n", encoding="utf-8")
     print(json.dumps({k: report[k] for k in ("median_wall_s", "ratio_in_process_over_dask_2", "overhead_1_worker",
+                                              "batch_compute_s", "worker_environment",
                                               "overhead_1_worker_same_tasks", "cost_of_task_batching_in_process",
                                               "efficiency_2_workers", "median_cpu_s", "cpu_overhead_1_worker_same_tasks",
                                               "cpu_overhead_2_workers_same_tasks")}, indent=1))

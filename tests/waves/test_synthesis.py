@@ -187,3 +187,62 @@ def test_fast_synthesis_equals_the_direct_sums(grid):
     assert h1.shape == h2.shape == t.shape
     np.testing.assert_allclose(h1, f1[:, 2], rtol=0, atol=1e-11 * np.abs(f1).max())
     np.testing.assert_allclose(h2, f2[:, 1], rtol=0, atol=1e-11 * np.abs(f2).max())
+
+
+def _records(seed, n_components, t):
+    c = synthesise_components(0.8, 9.0, seed=seed, n_components=n_components, water_depth_m=15.0, f_max_hz=0.3)
+    rng = np.random.default_rng(seed)
+    x = rng.normal(size=(n_components, 12)) + 1j * rng.normal(size=(n_components, 12))
+    d = rng.normal(size=(n_components, 6)) * 1e4
+    return c, x, d, t
+
+
+def test_the_synthesis_work_arrays_leave_no_trace_between_calls():
+    """wave_force_records keeps its block arrays per thread between calls: a call after a
+    larger one (other components, another record), and calls in several threads at once, give
+    bit for bit what a fresh thread gives."""
+    import threading
+
+    big, small = _records(3, 300, np.arange(9601) * 0.2), _records(5, 120, np.arange(3000) * 0.2)
+
+    def fresh(args):
+        out = []
+        th = threading.Thread(target=lambda: out.append(wave_force_records(*args)))
+        th.start(), th.join()
+        return out[0]
+
+    want_small, want_big = fresh(small), fresh(big)
+    wave_force_records(*big)
+    got = wave_force_records(*small)
+    for g, w in zip(got, want_small):
+        assert np.array_equal(g, w)
+    results = {}
+    threads = [threading.Thread(target=lambda k=k, a=a: results.__setitem__(k, wave_force_records(*a)))
+               for k, a in enumerate([big, small, big, small])]
+    for th in threads:
+        th.start()
+    for th in threads:
+        th.join()
+    for k, w in enumerate([want_big, want_small, want_big, want_small]):
+        assert all(np.array_equal(g, ww) for g, ww in zip(results[k], w))
+
+
+def test_a_repeated_synthesis_allocates_no_new_block_array():
+    """The second call of the same size reuses the first one's block arrays: its peak of
+    traced memory stays below one block of phasors (2048 steps x 300 components, complex:
+    9.8 MB), which a new array per block or per call would reach.  (A fresh block array is
+    an mmap and page faults in a Dask worker: about 10 % of the time loop there.)"""
+    import tracemalloc
+
+    args = _records(3, 300, np.arange(9601) * 0.2)
+    wave_force_records(*args)
+    tracemalloc.start()
+    try:
+        tracemalloc.reset_peak()
+        f1, f2 = wave_force_records(*args)
+        _, peak = tracemalloc.get_traced_memory()
+    finally:
+        tracemalloc.stop()
+    block_bytes = 2048 * 300 * 16
+    outputs = f1.nbytes + f2.nbytes  # 0.9 + 0.5 MB, and the weights (0.1 MB)
+    assert peak < outputs + block_bytes / 4, (peak, outputs)

@@ -71,6 +71,7 @@ References
 """
 from __future__ import annotations
 
+import threading
 from dataclasses import dataclass, replace
 
 import numpy as np
@@ -85,6 +86,25 @@ from .spectrum import (cumulative_energy_m2, frequency_at_energy_fraction_hz, sp
 _BLOCK = 2048
 #: Steps between exact exponentials in the angle-addition synthesis (divides _BLOCK).
 _SUB = 128
+#: Each thread's work arrays of the synthesis, kept between calls (see :func:`_scratch`).
+_SCRATCH = threading.local()
+
+
+def _scratch(name: str, shape: tuple[int, ...], dtype=float) -> np.ndarray:
+    """A work array of ``shape``, this thread's and reused by the next call that asks for ``name``.
+
+    Why: a new block array (a few MB) per block and call is a fresh mmap and its page faults
+    wherever glibc's dynamic mmap threshold is off -- in every Dask worker, whose nanny sets
+    MALLOC_TRIM_THRESHOLD_ -- and there it made the time loop about 10 % slower than the same
+    task in a plain process (benchmarks/results/dask.json).  The products are the same numbers.
+    The caller must be done with the array before it asks for ``name`` again in this thread.
+    """
+    size = int(np.prod(shape))
+    have = getattr(_SCRATCH, name, None)
+    if have is None or have.size < size or have.dtype != np.dtype(dtype):
+        have = np.empty(size, dtype=dtype)
+        setattr(_SCRATCH, name, have)
+    return have[:size].reshape(shape)
 
 
 def wavenumber_rad_m(omega_rad_s, water_depth_m=None, n_iter: int = 50):
@@ -261,12 +281,16 @@ def _phase_blocks_fast(comp: WaveComponents, t_s, x_m=0.0, y_m=0.0):
             yield sl, np.exp(1j * (t[sl, None] * w[None, :] + phi[None, :]))
         return
     step = np.exp(1j * (np.arange(_SUB) * dt)[:, None] * w[None, :])  # (SUB, n)
+    # one block array, overwritten block by block (the consumer is done with a block when it
+    # asks for the next)
+    buf = _scratch("phasors", (-(-min(_BLOCK, n_t) // _SUB), _SUB, w.size), complex)
     for a in range(0, n_t, _BLOCK):
         b = min(a + _BLOCK, n_t)
         starts = t[a:b:_SUB]
         head = np.exp(1j * (starts[:, None] * w[None, :] + phi[None, :]))  # (n_sub, n)
-        e = (head[:, None, :] * step[None, :, :]).reshape(-1, w.size)[: b - a]
-        yield slice(a, b), e
+        blk = buf[: starts.size]
+        np.multiply(head[:, None, :], step[None, :, :], out=blk)
+        yield slice(a, b), blk.reshape(-1, w.size)[: b - a]
 
 
 def _real_weights(values: np.ndarray, part: str) -> np.ndarray:
@@ -406,8 +430,13 @@ def wave_force_records(comp: WaveComponents, transfer, drift_coeff, t_s) -> tupl
     edges = np.cumsum([0] + parts)
     f1 = np.empty((t.size, parts[0])) if transfer is not None else None
     f2 = np.empty((t.size, parts[-4])) if drift_coeff is not None else None
+    # the block's products and the drift's second term in work arrays reused block by block
+    # and call by call (see _scratch)
+    prod_buf = _scratch("products", (min(_BLOCK, t.size), weights.shape[1]))
+    tmp_buf = _scratch("drift_term", (min(_BLOCK, t.size), parts[-4])) if drift_coeff is not None else None
     for sl, e in _phase_blocks_fast(comp, t):
-        prod = np.ascontiguousarray(e).view(np.float64) @ weights
+        rows = sl.stop - sl.start
+        prod = np.matmul(np.ascontiguousarray(e).view(np.float64), weights, out=prod_buf[:rows])
         k = 0
         if transfer is not None:
             f1[sl] = prod[:, edges[0]:edges[1]]
@@ -415,7 +444,9 @@ def wave_force_records(comp: WaveComponents, transfer, drift_coeff, t_s) -> tupl
         if drift_coeff is not None:
             re_a, im_a = prod[:, edges[k]:edges[k + 1]], prod[:, edges[k + 1]:edges[k + 2]]
             re_b, im_b = prod[:, edges[k + 2]:edges[k + 3]], prod[:, edges[k + 3]:edges[k + 4]]
-            f2[sl] = re_a * re_b + im_a * im_b  # Re[A conj(B)]
+            # Re[A conj(B)] = re_a re_b + im_a im_b, the same two roundings as one expression
+            np.multiply(re_a, re_b, out=f2[sl])
+            np.add(f2[sl], np.multiply(im_a, im_b, out=tmp_buf[:rows]), out=f2[sl])
     return (None if f1 is None else f1.reshape(f1_shape)), (None if f2 is None else f2.reshape(f2_shape))
 
 
