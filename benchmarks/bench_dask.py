@@ -205,8 +205,8 @@ def main() -> None:
 
     # the workers' allocator settings (a Dask nanny sets MALLOC_TRIM_THRESHOLD_ for its worker,
     # which turns off glibc's dynamic mmap threshold: every large new array is a fresh mmap)
-    report["worker_environment"] = {k: clusters[1][1].run(os.environ.get, k) for k in ("MALLOC_TRIM_THRESHOLD_",)}
-    report["worker_environment"] = {k: sorted(set(v.values()), key=str) for k, v in report["worker_environment"].items()}
+    report["worker_environment"] = {k: sorted(set(clusters[1][1].run(os.environ.get, k).values()), key=str)
+                                    for k in ("MALLOC_TRIM_THRESHOLD_",)}
     rounds, streams, same_task_s = [], {1: [], 2: []}, []
     for r in range(args.rounds):
         row: dict = {}
@@ -275,8 +275,9 @@ def main() -> None:
     # the scheduling, the transfers and the model task
     batch_busy_1 = statistics.median(sum(t["compute_s"] for t in s if str(t["key"]).startswith("calmberth-batch-"))
                                      for s in streams[1])
-    report["batch_compute_s"] = {"worker_1": round(batch_busy_1, 3), "in_process": round(statistics.median(same_task_s), 3),
-                                 "worker_over_in_process": round(batch_busy_1 / statistics.median(same_task_s) - 1, 3)}
+    batch_in_process = statistics.median(same_task_s)
+    report["batch_compute_s"] = {"worker_1": round(batch_busy_1, 3), "in_process": round(batch_in_process, 3),
+                                 "worker_over_in_process": round(batch_busy_1 / batch_in_process - 1, 3)}
     overhead_per_task = max(0.0, (t_d1 - busy_1) / (len(tasks) + 1))
     report["tasks"] = {
         "model_task_s": [round(x, 3) for x in model_s], "batch_task_s": [round(x, 3) for x in batch_s],

@@ -96,7 +96,8 @@ def _scratch(name: str, shape: tuple[int, ...], dtype=float) -> np.ndarray:
     Why: a new block array (a few MB) per block and call is a fresh mmap and its page faults
     wherever glibc's dynamic mmap threshold is off -- in every Dask worker, whose nanny sets
     MALLOC_TRIM_THRESHOLD_ -- and there it made the time loop about 10 % slower than the same
-    task in a plain process (benchmarks/results/dask.json).  The products are the same numbers.
+    task in a plain process (docs/distributed.md, "The cause, and the fix").  The products are
+    the same numbers.
     The caller must be done with the array before it asks for ``name`` again in this thread.
     Memory: the largest array asked for is kept (about 8 MB at 200 wave components, 66 MB at the
     2,000 that the solver settings allow).
