@@ -76,6 +76,10 @@ def configurations() -> dict[str, tuple[str, dict[str, str]]]:
     for pct in ("2", "1"):
         out[f"lf_damping_{pct}pct"] = (f"solver 5, low-frequency damping {pct} % instead of 5 %",
                                        {"low_frequency_damping_ratio": f"0.0{pct}"})
+    # the records' own sampling: the same solver with four other wave records (seeds 1998-2001):
+    # how far the agreement moves by the draw of the records alone
+    out["seeds_1998"] = ("solver 5, four other wave records (seeds 1998–2001 instead of 1994–1997)",
+                         {"seed": "1998"})
     return out
 
 
@@ -111,6 +115,24 @@ def score(report: dict) -> dict:
            "per_type": {t: {"overall": agree([d for d, _ in v]), "uncapped": agree([d for d, u in v if u])}
                         for t, v in rows.items()},
            "trends": report.get("trends"), "port_a": report.get("port_a")}
+    return out
+
+
+def records_scatter(report: dict, default: dict) -> dict:
+    """A run with other wave records against the default run, cell by cell (computed against
+    computed, the note left out): how much of a table the draw of the records moves, all cells
+    and the cells below the limit."""
+    def cells(rep):
+        return {(c["case_type"], c["size"], x["angle_deg"], x["period_s"]): x for c in rep["cases"] for x in c["cells"]}
+
+    a, b = cells(default), cells(report)
+    out = {}
+    for part, keep in (("overall", lambda x: True), ("uncapped", lambda x: x["uncapped"])):
+        d = [b[k]["computed_m"] - a[k]["computed_m"] for k in a if k in b and keep(a[k])]
+        n = len(d)
+        out[part] = {"cells": n, "w05": sum(abs(x) <= 0.05 + 1e-9 for x in d) / n,
+                     "w10": sum(abs(x) <= 0.10 + 1e-9 for x in d) / n, "mean": sum(d) / n,
+                     "identical": sum(abs(x) < 1e-9 for x in d) / n}
     return out
 
 
@@ -169,6 +191,20 @@ def write(results: dict[str, tuple[str, dict]], out_md: Path) -> None:
                 cells.append("–" if r is None else f"{r['computed_tables_percent'] - r['table15_percent']:+.1f}")
         L.append(f"| {label} | " + " | ".join(cells) + " |")
     L += ["", published_trends_row()]
+    scatter = [(label, s["against_default_records"]) for _, (label, s) in results.items()
+               if s.get("against_default_records")]
+    if scatter:
+        L += ["", "## The records' own scatter (computed against computed)", "",
+              "The solver 5 tables from four other wave records against those from the default records, cell by "
+              "cell, the note left out: how much of a table the draw of the records alone moves. Read beside the "
+              "rows above: the gap to the note is what remains beyond this.", "",
+              "| configuration | cells | identical | within ±0.05 m | within ±0.10 m | mean [m] | below limit: cells "
+              "| identical | ±0.05 m | ±0.10 m | mean [m] |", "|---|---|---|---|---|---|---|---|---|---|---|"]
+        for label, sc in scatter:
+            o, u = sc["overall"], sc["uncapped"]
+            L.append(f"| {label} | {o['cells']} | {_pct(o['identical'])} % | {_pct(o['w05'])} % | {_pct(o['w10'])} % | "
+                     f"{o['mean']:+.3f} | {u['cells']} | {_pct(u['identical'])} % | {_pct(u['w05'])} % | "
+                     f"{_pct(u['w10'])} % | {u['mean']:+.3f} |")
     out_md.write_text("\n".join(L) + "\n", encoding="utf-8")
     (out_md.with_suffix(".json")).write_text(json.dumps({n: {"label": lbl, **s} for n, (lbl, s) in results.items()},
                                                         indent=1), encoding="utf-8")
@@ -196,6 +232,9 @@ def main() -> int:
         rep = json.loads(f.read_text(encoding="utf-8")) if f.exists() else None
         if rep is not None and rep.get("n_cases") == 40:
             results[name] = (label, score(rep))
+            if name.startswith("seeds_"):  # other records: also against the default run's tables
+                default = json.loads((ROOT / "docs" / "validation" / "tn779_tables_5_11.json").read_text(encoding="utf-8"))
+                results[name][1]["against_default_records"] = records_scatter(rep, default)
         elif name in kept:
             results[name] = (label, {k: v for k, v in kept[name].items() if k != "label"})
     for name, (label, form) in REFITS.items():
