@@ -79,16 +79,12 @@ class InProcessSameTasks(InProcessSweep):
     def run(self, request, tasks, **kwargs):
         model, results = super().run(request, tasks, **kwargs)
 
-        def timed():
-            it = iter(results)
-            while True:
-                t0 = time.perf_counter()
-                try:
-                    item = next(it)
-                except StopIteration:
-                    return
+        def timed():  # the time from asking for a task's result to having it: the task's run
+            t0 = time.perf_counter()
+            for item in results:
                 self.batch_s.append(time.perf_counter() - t0)
                 yield item
+                t0 = time.perf_counter()
 
         return model, timed()
 
