@@ -77,6 +77,7 @@ DriftModel = Literal["open_water_superposition", "near_field_wall"]
 MotionReference = Literal["centre_of_gravity", "waterline"]
 HighFrequency = Literal["asymptote", "truncate"]
 DisplacementSource = Literal["printed", "hull_form"]
+RopeMaterialSource = Literal["text", "table"]
 MooringDesign = Literal["guidance", "quay_edge"]
 MemoryModel = Literal["state_space", "convolution"]
 
@@ -121,6 +122,11 @@ class SimulationSettings(BaseModel):
         default="printed",
         description="Mass and roll restoring from the printed displacement (except the particulars the "
                     "catalogue flags as misprints) or from the hull form (rho L B d Cb)")
+    rope_material_source: RopeMaterialSource = Field(
+        default="text",
+        description="Rope material of the catalogue's ships: the note's text (polypropylene below 100,000 DWT, nylon "
+                    "at and above; Table B.2's 'polyester' read as a misprint) or Table B.2 as printed; a ship of "
+                    "the user's own keeps its material")
     memory_model: MemoryModel = Field(
         default="state_space",
         description="The memory (retardation) term of the equation of motion: a state-space realisation of the "
@@ -217,6 +223,22 @@ def displacement_used(ship: Ship, source: str) -> dict[str, Any]:
         return {"displacement_t": None, "source": "hull form (the printed displacement is a misprint: "
                 "particulars_errata.json)", "hull_form_t": form_t}
     return {"displacement_t": float(ship.displacement_t), "source": "printed", "hull_form_t": form_t}
+
+
+def rope_material_used(ship: Ship, source: str) -> dict[str, Any]:
+    """The rope material the lines take, and why.
+
+    ``text``: the note's text (Appendix B (2)) where Table B.2 prints another material, which the
+    catalogue reads as a misprint; ``table``: Table B.2 as printed.  A ship of the user's own
+    keeps its own material either way.
+    """
+    if source not in ("text", "table"):
+        raise ValueError(f"unknown rope_material_source {source!r} (text or table)")
+    corrected = load_catalogue().corrected_rope_material(ship) if source == "text" else None
+    if corrected is not None:
+        return {"material": corrected, "printed": ship.mooring.material,
+                "source": "the note's text, Appendix B (2) (Table B.2's material is a misprint: particulars_errata.json)"}
+    return {"material": ship.mooring.material, "source": "as given" if source == "text" else "Table B.2 as printed"}
 
 
 def lines_stiffness(lines: MooringLines, x0: np.ndarray) -> np.ndarray:
@@ -606,6 +628,8 @@ def build_moored_ship(
     t0 = time.perf_counter()
     # Loading condition: the full-load record (estimated where the ship does not give it) is a
     # different hull in the water -- its own mesh, hydrodynamic database and cache key.
+    # The rope is the catalogue hull's whatever the loading (the full-load record is a new Ship).
+    rope = rope_material_used(ship, s.rope_material_source)
     ship, loading_info = ship_for_loading(ship, s.loading, hull_type, water_depth_m)
     rec, p, hs, refl = _berth(ship, water_depth_m, quay_reflection, s, wave_angles_deg, drift)
     raw = load_or_compute(p, hs, progress=hydro_progress, cancelled=cancelled, n_jobs=n_jobs)
@@ -688,6 +712,7 @@ def build_moored_ship(
     exc = np.conj(complex_var(ds, "excitation_force").transpose("omega", "wave_direction_deg", "influenced_dof").values)
     drift_6 = drift_coefficients_6dof(raw, refl, s.drift_model)
 
+    rec["mooring"] = {**rec["mooring"], "material": rope["material"]}
     layout = layout_from_ship(rec, design=s.mooring_layout)
     lines = MooringLines(layout)
     fenders = FenderSystem.from_ship(rec)
@@ -772,6 +797,7 @@ def build_moored_ship(
         "equilibrium": x_eq.tolist(), "equilibrium_residual": eq_residual,
         "displacement": mass_source, "low_frequency_damping": {"ratio": s.low_frequency_damping_ratio, **lf_modes},
         "motion_reference": s.motion_reference,
+        "rope_material": rope,
         "mooring_layout": {"design": s.mooring_layout, "quay_width_needed_m": quay_width_needed_m(layout),
                            "max_vertical_angle_deg": float(line_angles_deg(layout)["vertical"].max())},
         "high_frequency": {"treatment": s.high_frequency, "omega_max_rad_s": float(omega[-1])},

@@ -108,3 +108,36 @@ def test_pianc_1995_sets_converted_from_peak_to_peak(cat):
     assert gc.surge_m == 1.0 and gc.sway_m == 1.5 and gc.roll_deg == 2.5
     assert "PIANC (1995)" in gc.source
     assert cat.criteria_set("pianc1995_gas_tanker_arms").heave_m is None
+
+
+def test_tn779_table_b2_polyester_ropes_are_read_as_the_texts_polypropylene(cat):
+    # Appendix B (2): polypropylene below 100,000 DWT, nylon at and above; Table B.2 prints
+    # polyester for general cargo ships, tankers and container ships below 100,000 DWT.
+    for label, ship in cat.hulls():
+        corrected = cat.corrected_rope_material(ship)
+        if ship.mooring.material == "polyester":
+            assert ship.size < 100000 and corrected == "polypropylene", label
+        else:  # the printed material agrees with the text: nothing to correct
+            assert corrected is None, label
+            assert ship.mooring.material == ("nylon" if ship.size >= 100000 else "polypropylene"), label
+
+
+def test_tn779_table_b2_polyester_and_polypropylene_ropes_have_one_strength(cat):
+    # The evidence behind the erratum: a "polyester" and a "polypropylene" rope of one diameter
+    # carry the same printed breaking load, so both are one rope's strength table (polyester
+    # of one size breaks at about 1.8 times polypropylene's; docs/decisions.md).
+    by_diameter: dict[float, dict[str, set[float]]] = {}
+    for _, ship in cat.hulls():
+        m = ship.mooring
+        by_diameter.setdefault(m.diameter_mm, {}).setdefault(m.material, set()).add(m.breaking_load_tf)
+    shared = {d: v for d, v in by_diameter.items() if {"polyester", "polypropylene"} <= set(v)}
+    assert set(shared) == {60.0, 75.0, 80.0}
+    for d, v in shared.items():
+        assert v["polyester"] == v["polypropylene"], d
+
+
+def test_a_users_ship_keeps_its_rope(cat):
+    ship = cat.case("general_cargo", 10000).ship
+    own = ship.model_copy(update={"L_pp_m": ship.L_pp_m + 1.0})
+    assert cat.corrected_rope_material(ship) == "polypropylene"
+    assert cat.corrected_rope_material(own) is None

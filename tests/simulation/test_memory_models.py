@@ -197,6 +197,6 @@ def test_memory_model_is_a_solver_setting_in_the_request_hash():
     ss = catalogue_request("general_cargo", 10000)
     conv = catalogue_request("general_cargo", 10000, solver=SolverSettings(memory_model="convolution"))
     assert ss.solver.memory_model == "state_space" and ss.content_hash() != conv.content_hash()
-    assert "solver-5" in ss.solver_version
+    assert int(ss.solver_version.split("solver-")[1].split("+")[0]) >= 5  # the memory model came with solver 5
     with pytest.raises(ValidationError, match="memory_model"):
         SolverSettings(memory_model="fft")

@@ -151,6 +151,7 @@ def table_loads(
     fender_reaction_n: np.ndarray | None = None,
     fender_energy_j: np.ndarray | None = None,
     line_share_limit: float = DEFAULT_LINE_SHARE_LIMIT,
+    line_material: str | None = None,
 ) -> dict[str, Any]:
     """The loads block of a computed table (JSON-ready; SI units).
 
@@ -159,6 +160,8 @@ def table_loads(
     fender_reaction_n, fender_energy_j : the same of the records' largest reaction [N] and energy
         [J]; None: from the mean deflection on the loading curve
     table_m : the allowable heights [angle][period] [m]
+    line_material : the rope the lines were simulated with
+        (:func:`calmberth.simulation.rope_material_used`); None: the ship's printed one
     """
     heights = np.asarray(heights_m, float)
     tension = np.asarray(line_tension_max_n, float)
@@ -202,7 +205,7 @@ def table_loads(
         "fender_over_energy": at_energy > rated["energy_j"],
     }
     return {
-        "line_mbl_n": mbl, "line_mbl_source": MBL_SOURCE, "line_material": str(ship.mooring.material),
+        "line_mbl_n": mbl, "line_mbl_source": MBL_SOURCE, "line_material": str(line_material or ship.mooring.material),
         "line_share_limit": float(line_share_limit), "line_share_basis": LINE_SHARE_BASIS,
         "fender_rated": rated, "fender_rated_source": RATED_SOURCE,
         "per_cell": {k: _lists(v) for k, v in per_cell.items()},

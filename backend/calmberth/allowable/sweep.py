@@ -30,7 +30,7 @@ from calmberth.allowable.table import ComputedTable, assemble
 from calmberth.motions.statistics import COMPONENTS
 from calmberth.progress import CancelCheck, Cancelled, Progress, check
 from calmberth.simulation import (
-    MooredShip, build_moored_ship, case_statistics, hydro_database_inputs, table3_angles_deg,
+    MooredShip, build_moored_ship, case_statistics, hydro_database_inputs, rope_material_used, table3_angles_deg,
 )
 from calmberth.waves import cumulative_energy_m2, zeroth_moment_m2
 
@@ -316,7 +316,8 @@ def table_from_records(request: TableRequest, model: MooredShip, per_record: dic
     loads = table_loads(ship=request.ship, heights_m=np.array(g.heights_m), table_m=table.table_m,
                         line_tension_max_n=tension_mean, fender_deflection_m=maxima["fender_deflection"],
                         fender_reaction_n=reaction_r.mean(axis=0), fender_energy_j=energy_r.mean(axis=0),
-                        line_share_limit=sv.line_load_limit_share)
+                        line_share_limit=sv.line_load_limit_share,
+                        line_material=rope_material_used(request.ship, sv.rope_material_source)["material"])
     loads["criterion"] = criterion
     return table.model_copy(update={"loads": loads})
 

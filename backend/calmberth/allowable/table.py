@@ -148,7 +148,8 @@ def refit(table: ComputedTable, fit_form: FitForm, ship: Ship | None = None) -> 
                             fender_deflection_m=np.asarray(cell["fender_deflection_max_m"], float),
                             fender_reaction_n=np.asarray(cell["fender_reaction_max_n"], float),
                             fender_energy_j=np.asarray(cell["fender_energy_max_j"], float),
-                            line_share_limit=table.loads["line_share_limit"])
+                            line_share_limit=table.loads["line_share_limit"],
+                            line_material=table.loads.get("line_material"))
         loads["criterion"] = criterion or {"on": False}
     return table.model_copy(update={**fitted, "provenance": prov, "loads": loads})
 

@@ -84,6 +84,9 @@ class Catalogue:
     simulation_conditions: dict[str, Any]
     #: Labels of the hulls whose printed displacement is read as a misprint.
     displacement_misprints: frozenset[str] = frozenset()
+    #: Labels of the hulls whose printed rope material is read as a misprint -> the material of
+    #: the note's text (Appendix B (2)).
+    rope_material_misprints: tuple[tuple[str, str], ...] = ()
 
     # ---- queries -------------------------------------------------------------------------
     def case_types(self) -> list[str]:
@@ -101,6 +104,12 @@ class Catalogue:
         """Whether the catalogue flags ``ship``'s printed displacement as a misprint
         (``particulars_errata.json``); never for a ship of the user's own."""
         return self.hull_label(ship) in self.displacement_misprints
+
+    def corrected_rope_material(self, ship: Ship) -> str | None:
+        """The rope material of the note's text where Table B.2 prints another
+        (``particulars_errata.json``); None where the printed one stands, and for a ship of the
+        user's own."""
+        return dict(self.rope_material_misprints).get(self.hull_label(ship) or "")
 
     def hulls(self) -> Iterator[tuple[str, Ship]]:
         """Each of the 36 hulls once (container hulls serve two cases), labelled
@@ -204,9 +213,17 @@ def load_catalogue() -> Catalogue:
     if missing:
         raise ValueError(f"cases without a published table: {sorted(missing)}")
 
+    particulars = _read("particulars_errata.json")
+    ropes = []
+    for e in particulars["rope_material_misprints"]:  # an erratum must name a hull and its printed material
+        ship = next((s for s in ship_types[e["hull_type"]].ships if float(s.size) == float(e["size"])), None)
+        if ship is None or ship.mooring.material != e["printed"]:
+            raise ValueError(f"rope erratum {e} does not match a hull of ships.json")
+        ropes.append((f"{e['hull_type']}_{_size_key(e['size'])}", e["corrected"]))
     return Catalogue(
         ship_types=ship_types, cases=cases, criteria=criteria, published_tables=tables,
         simulation_conditions=_read("simulation_conditions.json"),
         displacement_misprints=frozenset(
-            f"{e['hull_type']}_{_size_key(e['size'])}" for e in _read("particulars_errata.json")["displacement_misprints"]),
+            f"{e['hull_type']}_{_size_key(e['size'])}" for e in particulars["displacement_misprints"]),
+        rope_material_misprints=tuple(ropes),
     )
