@@ -1048,7 +1048,7 @@ async function renderEditor() {
   try {
     const cs = await shipCase(E.baseType, E.baseSize);
     if (S.editor !== E) return;
-    if (E.mode === "catalogue") props.replaceChildren(particulars(cs.ship));
+    if (E.mode === "catalogue") props.replaceChildren(particulars(cs.ship, cs.rope_material_of_text));
     else props.replaceChildren(customFields(E));
   } catch (e) { props.replaceChildren(h("p", { class: "banner error", text: errorText(e) })); }
 }
@@ -1061,7 +1061,7 @@ const PARTICULARS = [
 const FENDER = [["height_mm", "mm", 0], ["allowable_deflection_m", "m", 3], ["berthing_energy_tf_m", "tf·m", 2], ["absorbed_energy_tf_m", "tf·m", 2]];
 const MOORING = [["diameter_mm", "mm", 0], ["breaking_load_tf", "tf", 1], ["initial_tension_tf", "tf", 2], ["lines", "", 0]];
 
-function particulars(ship) {
+function particulars(ship, ropeOfText = null) {
   const row = (key, v, unit) => h("div", {}, h("dt", { text: t(key) }), h("dd", { text: `${v}${unit && unit !== "–" ? ` ${unit}` : ""}` }));
   return h("div", { class: "props-cols", id: "ship-props" },
     h("div", {}, h("h4", { text: t("bs.particulars") }), h("dl", { class: "props" },
@@ -1070,8 +1070,11 @@ function particulars(ship) {
     h("div", {}, h("h4", { text: t("bs.fender") }), h("dl", { class: "props" },
       ...FENDER.map(([k, u, dg]) => row(`ship.fender.${k}`, Number(ship.fender[k]).toFixed(dg), u)))),
     h("div", {}, h("h4", { text: t("bs.mooring") }), h("dl", { class: "props" },
-      row("ship.mooring.material", t(`rope.${ship.mooring.material}`), ""),
-      ...MOORING.map(([k, u, dg]) => row(`ship.mooring.${k}`, Number(ship.mooring[k]).toFixed(dg), u)))));
+      // the rope computed tables take, where the note's text corrects Table B.2 (docs/decisions.md)
+      row("ship.mooring.material", ropeOfText ? `${t(`rope.${ropeOfText}`)} *` : t(`rope.${ship.mooring.material}`), ""),
+      ...MOORING.map(([k, u, dg]) => row(`ship.mooring.${k}`, Number(ship.mooring[k]).toFixed(dg), u))),
+      ropeOfText ? h("p", { class: "hint", id: "rope-of-text",
+        text: t("bs.rope_of_text", { used: t(`rope.${ropeOfText}`), printed: t(`rope.${ship.mooring.material}`) }) }) : null));
 }
 
 async function initCustom(rebase = false) {

@@ -28,6 +28,10 @@ def test_one_ship(client):
     assert r.status_code == 200
     s = r.json()
     assert s["size"] == 5000 and s["ship"]["draft_m"] > 0 and "fender" in s["ship"]
+    # the printed rope stays as printed; the text's rope beside it (docs/decisions.md, "Rope material")
+    assert s["ship"]["mooring"]["material"] == "polyester" and s["rope_material_of_text"] == "polypropylene"
+    car = client.get("/api/v1/ships/car_carrier/10000").json()
+    assert car["ship"]["mooring"]["material"] == "polypropylene" and car["rope_material_of_text"] is None
 
 
 def test_unknown_ship_type_and_size(client, expect_error):

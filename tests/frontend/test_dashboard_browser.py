@@ -341,6 +341,8 @@ def test_berth_editor_and_new_berth(page, api, shot):  # noqa: ANN001
     props = page.locator("#ship-props").inner_text()
     assert f'{ship["L_pp_m"]:.1f} m' in props and f'{ship["fender"]["height_mm"]:.0f} mm' in props
     assert f'{ship["mooring"]["breaking_load_tf"]:.1f} tf' in props
+    # Table B.2's "polyester" shown as the rope computed tables take, with the printed name
+    assert "polypropylene *" in props and "Table B.2 prints polyester" in page.locator("#rope-of-text").inner_text()
     shot(page, "09_berth_editor")
     page.click("#berth-form button:text('Cancel')")
     # add a berth: a catalogue ship, angles per direction

@@ -352,3 +352,14 @@ def test_computed_table_states_its_wind_and_loading(port_a, solver, expect):
     assert "Wind and loading" in text and expect in text
     if solver:
         assert "full-load particulars estimated: displacement_t, draft_m" in text
+
+
+def test_a_corrected_rope_is_shown_with_its_printed_name(port_a):
+    # Berth T: general cargo 30,000 DWT, whose Table B.2 "polyester" the catalogue reads as the
+    # text's polypropylene (docs/decisions.md, "Rope material"); the tankers of P2 and P3 too.
+    spec, result, cat = port_a
+    text = " ".join(pdf_text(build_report(spec, result, cat, berths=["T"])).split())
+    assert "polypropylene *" in text
+    assert "Table B.2 prints polyester, read as a misprint" in text
+    ja = "".join(pdf_text(build_report(spec, result, cat, lang="ja", berths=["T"])).split())
+    assert "表-B.2のポリエステルは誤植" in ja

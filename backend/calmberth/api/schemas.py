@@ -90,6 +90,10 @@ class ShipCaseOut(BaseModel):
     size_unit: str
     criteria_keys: list[str]
     ship: Ship
+    rope_material_of_text: str | None = Field(
+        default=None, description="The rope of the note's text (Appendix B) where Table B.2 prints another "
+                                  "(ship.mooring.material as printed); computed tables take it by default "
+                                  "(solver setting rope_material_source)")
 
 
 class CriteriaOut(CriteriaSet):

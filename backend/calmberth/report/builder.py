@@ -461,13 +461,20 @@ class _Report:
         f, m = ship.fender, ship.mooring
         fend = [(self.t("fender_height_mm"), f.height_mm), (self.t("berthing_energy"), f.berthing_energy_tf_m),
                 (self.t("absorbed_energy"), f.absorbed_energy_tf_m), (self.t("allowable_deflection"), f.allowable_deflection_m)]
-        mat = f"rope.{m.material}"
-        moor = [(self.t("material"), term(mat, self.lang) if mat in terms() else m.material),
+        def rope(name: str) -> str:
+            return term(f"rope.{name}", self.lang) if f"rope.{name}" in terms() else name
+
+        # the rope a computed table's lines take by default (docs/decisions.md, "Rope material")
+        used = self.cat.corrected_rope_material(ship)
+        material = rope(m.material) if used is None else f"{rope(used)} *"
+        moor = [(self.t("material"), material),
                 (self.t("diameter"), m.diameter_mm), (self.t("breaking_load"), m.breaking_load_tf),
                 (self.t("initial_tension"), m.initial_tension_tf), (self.t("lines"), m.lines)]
         left = self.kv(part, (44 * mm, 38 * mm))
         right = [self.p(self.t("fenders"), "h3"), self.kv(fend, (54 * mm, 22 * mm)),
-                 self.p(self.t("mooring"), "h3"), self.kv(moor, (54 * mm, 22 * mm))]
+                 self.p(self.t("mooring"), "h3"), self.kv(moor, (48 * mm, 28 * mm))]
+        if used is not None:
+            right.append(self.p(self.t("material_corrected", used=rope(used), printed=rope(m.material)), "small"))
         lay = Table([[[self.p(self.t("particulars"), "h3"), left], right]], colWidths=[86 * mm, FRAME_W - 86 * mm], hAlign="LEFT")
         lay.setStyle(TableStyle([("VALIGN", (0, 0), (-1, -1), "TOP"), ("LEFTPADDING", (0, 0), (-1, -1), 0)]))
         out.append(lay)

@@ -101,6 +101,9 @@ STRINGS: dict[str, dict[str, str]] = {
     "allowable_deflection": {"en": "{{^allowable_deflection}} [m]", "ja": "{{allowable_deflection}} [m]"},
     "mooring": {"en": "{{^mooring}}", "ja": "{{mooring}}"},
     "material": {"en": "{{^rope_material}}", "ja": "{{rope_material}}"},
+    "material_corrected": {"en": "* {used}: the note's text (Appendix B); Table B.2 prints {printed}, read as a misprint. "
+                                 "Computed tables take {used} unless their settings say otherwise.",
+                           "ja": "* {used}：本文（付録B）による。表-B.2の{printed}は誤植と読む。計算表は設定で指定しない限り{used}を用いる。"},
     "diameter": {"en": "{{^rope_diameter}} [mm]", "ja": "{{rope_diameter}} [mm]"},
     "breaking_load": {"en": "{{^breaking_load}} [tf]", "ja": "{{breaking_load}} [tf]"},
     "initial_tension": {"en": "{{^initial_tension}} [tf]", "ja": "{{initial_tension}} [tf]"},

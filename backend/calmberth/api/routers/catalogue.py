@@ -32,10 +32,11 @@ router = APIRouter(tags=["catalogue"], responses=ERRORS, route_class=StrictJSONR
 _CRITERIA_FIELDS = ("surge_m", "sway_m", "heave_m", "roll_deg", "pitch_deg", "yaw_deg", "source")
 
 
-def _case_out(c) -> ShipCaseOut:  # noqa: ANN001
+def _case_out(c, cat) -> ShipCaseOut:  # noqa: ANN001
     return ShipCaseOut(
         case_type=c.case_type, hull_type=c.hull_type, name_en=c.name_en, name_ja=c.name_ja,
         size=c.size, size_unit=c.size_unit, criteria_keys=list(c.criteria_keys), ship=c.ship,
+        rope_material_of_text=cat.corrected_rope_material(c.ship),
     )
 
 
@@ -62,12 +63,12 @@ def list_ship_types(cat: CatalogueDep) -> list[ShipTypeOut]:
 @router.get("/ships", summary="The 40 ship cases (optionally of one type)")
 def list_ships(cat: CatalogueDep, ship_type: str | None = Query(default=None, description="A case type")) -> list[ShipCaseOut]:
     types = [ship_type] if ship_type else cat.case_types()
-    return [_case_out(cat.case(t, s)) for t in types for s in cat.sizes(t)]
+    return [_case_out(cat.case(t, s), cat) for t in types for s in cat.sizes(t)]
 
 
 @router.get("/ships/{ship_type}/{size}", summary="One ship case with its hull, fenders and ropes")
 def get_ship(ship_type: str, size: float, cat: CatalogueDep) -> ShipCaseOut:
-    return _case_out(cat.case(ship_type, size))
+    return _case_out(cat.case(ship_type, size), cat)
 
 
 @router.get("/published-tables/{ship_type}/{size}", summary="A published allowable-height table (Tables 5-11)")
