@@ -238,7 +238,10 @@ def rope_material_used(ship: Ship, source: str) -> dict[str, Any]:
     if corrected is not None:
         return {"material": corrected, "printed": ship.mooring.material,
                 "source": "the note's text, Appendix B (2) (Table B.2's material is a misprint: particulars_errata.json)"}
-    return {"material": ship.mooring.material, "source": "as given" if source == "text" else "Table B.2 as printed"}
+    if load_catalogue().hull_label(ship) is None:
+        return {"material": ship.mooring.material, "source": "the ship's own"}
+    return {"material": ship.mooring.material,
+            "source": "Table B.2, as the text" if source == "text" else "Table B.2 as printed"}
 
 
 def lines_stiffness(lines: MooringLines, x0: np.ndarray) -> np.ndarray:

@@ -16,9 +16,10 @@ def test_rope_material_used_follows_the_setting():
     assert rope_material_used(ship, "text")["printed"] == "polyester"
     assert rope_material_used(ship, "table")["material"] == "polyester"
     own = ship.model_copy(update={"B_m": ship.B_m + 0.5})  # a ship of the user's own keeps its rope
-    assert rope_material_used(own, "text")["material"] == "polyester"
+    assert rope_material_used(own, "text") == {"material": "polyester", "source": "the ship's own"}
     nylon = load_catalogue().case("ore_carrier", 150000).ship
-    assert rope_material_used(nylon, "text")["material"] == rope_material_used(nylon, "table")["material"] == "nylon"
+    assert rope_material_used(nylon, "text") == {"material": "nylon", "source": "Table B.2, as the text"}
+    assert rope_material_used(nylon, "table") == {"material": "nylon", "source": "Table B.2 as printed"}
     with pytest.raises(ValueError, match="rope_material_source"):
         rope_material_used(ship, "catalogue")
     with pytest.raises(ValueError, match="rope_material_source"):
