@@ -234,12 +234,13 @@ def rope_material_used(ship: Ship, source: str) -> dict[str, Any]:
     """
     if source not in ("text", "table"):
         raise ValueError(f"unknown rope_material_source {source!r} (text or table)")
-    corrected = load_catalogue().corrected_rope_material(ship) if source == "text" else None
+    cat = load_catalogue()
+    if cat.hull_label(ship) is None:
+        return {"material": ship.mooring.material, "source": "the ship's own"}
+    corrected = cat.corrected_rope_material(ship) if source == "text" else None
     if corrected is not None:
         return {"material": corrected, "printed": ship.mooring.material,
                 "source": "the note's text, Appendix B (2) (Table B.2's material is a misprint: particulars_errata.json)"}
-    if load_catalogue().hull_label(ship) is None:
-        return {"material": ship.mooring.material, "source": "the ship's own"}
     return {"material": ship.mooring.material,
             "source": "Table B.2, as the text" if source == "text" else "Table B.2 as printed"}
 
